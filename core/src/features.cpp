@@ -147,15 +147,74 @@ FeatureStatus extract_paper168(const HandFrame& frame, float* out) {
   return all_finite(out, kOculusBoneCount * kPaper168PerBone) ? FeatureStatus::Ok : FeatureStatus::NonFinite;
 }
 
-// The extraction of each set in kFeatureSets. A new set ("position", ...) is a
-// row in kFeatureSets (feature_sets.hpp), a function above and a row here.
+// ------------------------------------------------------------- position
+
+static_assert(declared_width("position") == 3 * kMediaPipeLandmarkCount);
+static_assert(kMediaPipeJoint[5] == Joint::IndexProximal && kMediaPipeJoint[17] == Joint::LittleProximal,
+              "kPositionConstantFeatures names the y of landmarks 5 and 17");
+
+constexpr std::uint32_t kPositionJoints = [] {
+  std::uint32_t mask = 0;
+  for (Joint j : kMediaPipeJoint) mask |= std::uint32_t{1} << index_of(j);
+  return mask;
+}();
+
+// Below this sine of the angle between the wrist->index and wrist->little
+// bases, the hand is taken as degenerate (no plane to build the frame on).
+// Real hands sit near 0.3-0.5; 1e-4 is far below any pose.
+constexpr float kPositionMinPalmSine = 1e-4f;
+
+FeatureStatus extract_position(const HandFrame& frame, float* out) {
+  if (!frame.active) return FeatureStatus::HandInactive;
+  if (!all_valid(frame, kPositionJoints, location_flags::kPositionValid)) return FeatureStatus::MissingJoints;
+
+  // Wrist-relative, a left hand mirrored in x: the frame built below is
+  // rigid-motion invariant, so the plane of the reflection does not matter and
+  // a left hand comes out exactly as the right hand it mirrors.
+  const Eigen::Vector3f origin = frame[Joint::Wrist].position;
+  const Eigen::Array3f mirror = frame.hand == Hand::Left ? Eigen::Array3f(-1.0f, 1.0f, 1.0f) : Eigen::Array3f::Ones();
+  const auto relative = [&](Joint j) -> Eigen::Vector3f { return (frame[j].position - origin).array() * mirror; };
+
+  const Eigen::Vector3f index = relative(Joint::IndexProximal);
+  const Eigen::Vector3f little = relative(Joint::LittleProximal);
+  const float size = relative(Joint::MiddleProximal).norm();
+  const Eigen::Vector3f back = little.cross(index);  // right hand: out of the back
+  const float back_norm = back.norm();
+  if (!(size > 0.0f) || !(back_norm > kPositionMinPalmSine * index.norm() * little.norm())) {
+    return FeatureStatus::NonFinite;  // degenerate geometry (or NaN input): no frame exists
+  }
+  const Eigen::Vector3f y = back / back_norm;
+  // index + little lies in the plane y is normal to; the projection only
+  // removes float error, so the axes are orthonormal to float precision.
+  Eigen::Vector3f z = -(index + little);
+  z -= z.dot(y) * y;
+  z.normalize();
+  const Eigen::Vector3f x = y.cross(z);
+  Eigen::Matrix3f to_local;
+  to_local.row(0) = x / size;
+  to_local.row(1) = y / size;
+  to_local.row(2) = z / size;
+
+  for (std::size_t k = 0; k < kMediaPipeLandmarkCount; ++k) {
+    const Eigen::Vector3f p = to_local * relative(kMediaPipeJoint[k]);
+    out[3 * k + 0] = p.x();
+    out[3 * k + 1] = p.y();
+    out[3 * k + 2] = p.z();
+  }
+  for (std::size_t i : kPositionConstantFeatures) out[i] = 0.0f;  // exact, not float noise
+  return all_finite(out, 3 * kMediaPipeLandmarkCount) ? FeatureStatus::Ok : FeatureStatus::NonFinite;
+}
+
+// The extraction of each set in kFeatureSets. A new set is a row in
+// kFeatureSets (feature_sets.hpp), a function above and a row here.
 struct FeatureSetImpl {
   std::string_view name;
   FeatureExtractor::ExtractFn extract;
 };
 
-constexpr std::array<FeatureSetImpl, 1> kFeatureSetImpls = {{
+constexpr std::array<FeatureSetImpl, 2> kFeatureSetImpls = {{
     {"paper168", &extract_paper168},
+    {"position", &extract_position},
 }};
 
 std::string known_feature_sets() {

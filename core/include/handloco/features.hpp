@@ -14,11 +14,24 @@
 //        out[7b + 3..6] = qx, qy, qz, qw
 // WristRoot is then always (0,0,0, 0,0,0,1) and ForearmStub always
 // (0,0,kForearmStubOffset, 0,0,0,1): 14 constant inputs, kept for the layout.
-// docs/features.md explains each step.
+//
+// position (for sources without orientations: MediaPipe, WebXR position dumps)
+// reads only the positions of the 21 joints MediaPipe has (kMediaPipeJoint):
+//   1. relative to the wrist, a left hand's mirrored in x (any reflection
+//      would do: the next steps are rigid-motion invariant),
+//   2. in a frame built from those positions: a = index_proximal, b =
+//      little_proximal (wrist-relative); +Y = b x a (out of the back of a
+//      right hand), -Z = a + b (toward the fingers, between the two bases),
+//      +X = Y x Z (toward the little finger); right-handed,
+//   3. divided by the hand size |middle_proximal - wrist|,
+//   4. written as out[3k + 0..2] = x, y, z of joint kMediaPipeJoint[k].
+// kPositionConstantFeatures are exactly 0 by construction. docs/features.md
+// has the reasons.
 
 #include <Eigen/Geometry>
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <string_view>
 
@@ -125,6 +138,20 @@ inline constexpr std::array<std::array<float, 4>, kOculusBoneCount> kPaper168Sig
     {-0.866025f, 0.0f, 0.0f, 0.500000f},            // PinkyTip
 }};
 
+// ------------------------------------------------------ position layout
+
+// out[3k + 0..2] is joint kMediaPipeJoint[k]; nullopt for the joints the set
+// does not read (palm, index..little metacarpals).
+constexpr std::optional<std::size_t> position_feature_offset(Joint j) {
+  const auto k = mediapipe21_index(j);
+  return k ? std::optional<std::size_t>(3 * *k) : std::nullopt;
+}
+
+// Inputs that are 0 in every frame (written as exact zeros, so that a trainer
+// sees zero spread, not float noise): the wrist's x, y, z (the origin) and the
+// y of index_proximal and little_proximal (they span the XZ-plane).
+inline constexpr std::array<std::size_t, 5> kPositionConstantFeatures = {0, 1, 2, 3 * 5 + 1, 3 * 17 + 1};
+
 // ------------------------------------------------------------ extraction
 
 enum class FeatureStatus {
@@ -150,8 +177,11 @@ class FeatureExtractor {
 
   // Writes width() floats to `out`. Ok only when the hand is active, every
   // joint the set needs is valid (paper168: the 22 joints oculus24_joint_mask()
-  // names, position and orientation) and every value is finite; otherwise the
-  // content of `out` is unspecified.
+  // names, position and orientation; position: the 21 MediaPipe joints,
+  // position only) and every value is finite; otherwise the content of `out`
+  // is unspecified. A set that needs orientations, given a positions-only frame,
+  // reports MissingJoints. position reports NonFinite for a degenerate hand
+  // (wrist, index_proximal and little_proximal collinear, or a zero hand size).
   FeatureStatus extract(const HandFrame& frame, float* out) const;
 
   // One feature set's extraction, so that a new set is one function and one

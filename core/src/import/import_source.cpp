@@ -1,0 +1,98 @@
+// The import formats by name, and streaming any source into a capture file.
+
+#include "handloco/import/import_source.hpp"
+
+#include <array>
+#include <stdexcept>
+#include <system_error>
+#include <utility>
+
+#include "handloco/capture_writer.hpp"
+#include "handloco/import/handpose.hpp"
+#include "handloco/import/mediapipe2d.hpp"
+#include "handloco/import/mediapipe_asl.hpp"
+#include "handloco/import/webxr_csv.hpp"
+#include "handloco/input_error.hpp"
+
+namespace handloco {
+
+namespace {
+
+constexpr std::array<std::pair<ImportFormat, std::string_view>, 4> kFormatNames = {{
+    {ImportFormat::MediaPipe2d, "mediapipe2d"},
+    {ImportFormat::MediaPipeAsl, "mediapipe-asl"},
+    {ImportFormat::HandPose, "handpose"},
+    {ImportFormat::WebXrCsv, "webxr-csv"},
+}};
+
+}  // namespace
+
+std::string_view import_format_name(ImportFormat format) {
+  for (const auto& [f, name] : kFormatNames) {
+    if (f == format) return name;
+  }
+  return "unknown";
+}
+
+std::optional<ImportFormat> import_format_from_name(std::string_view name) {
+  for (const auto& [f, n] : kFormatNames) {
+    if (n == name) return f;
+  }
+  return std::nullopt;
+}
+
+std::unique_ptr<ImportSource> open_import_source(ImportFormat format, const std::filesystem::path& in,
+                                                 const ImportOptions& options) {
+  const std::string name(import_format_name(format));
+  const bool mediapipe = format == ImportFormat::MediaPipe2d || format == ImportFormat::MediaPipeAsl;
+  if (options.hand && !mediapipe) {
+    throw std::invalid_argument("--hand applies to the MediaPipe formats only: " + name + " files name their hands");
+  }
+  if (options.aspect && format != ImportFormat::MediaPipeAsl) {
+    throw std::invalid_argument("--aspect applies to mediapipe-asl only");
+  }
+  switch (format) {
+    case ImportFormat::MediaPipe2d:
+      return std::make_unique<MediaPipe2dSource>(in, options.hand.value_or(Hand::Right));
+    case ImportFormat::MediaPipeAsl:
+      return std::make_unique<MediaPipeAslSource>(in, options.hand.value_or(Hand::Left),
+                                                  options.aspect.value_or(kAslDefaultAspect));
+    case ImportFormat::HandPose:
+      return std::make_unique<HandPoseSource>(in);
+    case ImportFormat::WebXrCsv:
+      return std::make_unique<WebXrCsvSource>(in);
+  }
+  throw std::invalid_argument("unknown import format");
+}
+
+ImportSummary import_capture(ImportSource& source, const std::filesystem::path& out, const std::string& input_name) {
+  ImportSummary summary;
+  summary.metadata = source.metadata();
+  if (out.has_parent_path()) {
+    std::error_code error;
+    std::filesystem::create_directories(out.parent_path(), error);
+    if (error) throw InputError(out.parent_path().string(), 0, "cannot create output directory: " + error.message());
+  }
+  bool writer_created = false;  // only then is the .partial ours to remove
+  try {
+    CaptureWriter writer(out, summary.metadata);
+    writer_created = true;
+    CaptureRow row;
+    while (source.next(row)) {
+      writer.write(row);
+      ++summary.rows;
+      ++summary.rows_per_label[row.label];
+    }
+    if (summary.rows == 0) throw InputError(input_name, 0, "no data rows");
+    writer.commit();
+  } catch (...) {
+    if (writer_created) {
+      std::error_code ignored;  // the error being reported matters more than a failed cleanup
+      std::filesystem::remove(CaptureWriter::partial_path_for(out), ignored);
+    }
+    throw;
+  }
+  return summary;
+}
+
+}  // namespace handloco

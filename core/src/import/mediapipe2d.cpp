@@ -1,0 +1,74 @@
+// Kazuhito00 keypoint.csv (2-D MediaPipe) -> capture rows.
+
+#include "handloco/import/mediapipe2d.hpp"
+
+#include <string>
+
+#include "handloco/import/mediapipe_landmarks.hpp"
+
+namespace handloco {
+
+std::optional<std::string_view> kazuhito_label_class(std::string_view label) {
+  if (label == "0") return "unknown";   // Open
+  if (label == "1") return "fist";      // Close
+  if (label == "2") return "pointing";  // Pointer
+  return std::nullopt;
+}
+
+MediaPipe2dSource::MediaPipe2dSource(const std::filesystem::path& path, Hand hand) : lines_(path), hand_(hand) {
+  init_metadata();
+}
+
+MediaPipe2dSource::MediaPipe2dSource(std::istream& in, std::string display_name, Hand hand)
+    : lines_(in, std::move(display_name)), hand_(hand) {
+  init_metadata();
+}
+
+void MediaPipe2dSource::init_metadata() {
+  metadata_.source = "Kazuhito00 keypoint.csv (MediaPipe 2-D, mirrored webcam image): " +
+                     std::filesystem::path(lines_.display_name()).filename().string() +
+                     "; X = x, Y = -y, z = 0 (2-D source, no depth); wrist at the origin, scaled to a 0.095 m "
+                     "wrist-middle_proximal; labels 0 Open -> unknown, 1 Close -> fist, 2 Pointer -> pointing";
+  metadata_.units = "m";
+  metadata_.labels = std::vector<std::string>{"fist", "pointing", "unknown"};
+  // A machine-readable mark for tools that must not mistake z = 0 for depth.
+  metadata_.extra.emplace_back("dimensions", "2");
+}
+
+bool MediaPipe2dSource::next(CaptureRow& row) {
+  if (!lines_.next()) return false;
+  const std::size_t count = split_csv_cells(lines_.line(), cells_);
+  if (count != kFields) {
+    lines_.fail("row has " + std::to_string(count) + " fields, expected " + std::to_string(kFields) +
+                " (label, x0, y0, ..., x20, y20)");
+  }
+  const auto label = kazuhito_label_class(cells_[0]);
+  if (!label) {
+    lines_.fail("field 1 (label): " + quote_cell(cells_[0]) + " is not a label: 0 (Open), 1 (Close) or 2 (Pointer)");
+  }
+
+  std::array<Eigen::Vector3d, kMediaPipeLandmarkCount> points;
+  for (std::size_t i = 0; i < kMediaPipeLandmarkCount; ++i) {
+    double xy[2];
+    for (std::size_t axis = 0; axis < 2; ++axis) {
+      const std::size_t field = 1 + 2 * i + axis;
+      const auto value = parse_finite_number(cells_[field]);
+      if (!value) {
+        lines_.fail("field " + std::to_string(field + 1) + " (" + (axis == 0 ? "x" : "y") + std::to_string(i) +
+                    "): " + quote_cell(cells_[field]) + " is not a finite number");
+      }
+      xy[axis] = *value;
+    }
+    points[i] = Eigen::Vector3d(xy[0], -xy[1], 0.0);
+  }
+
+  auto frame = mediapipe_import_frame(points, hand_, rows_ * kFramePeriodNs);
+  if (!frame) lines_.fail("degenerate hand: the wrist (0) and middle finger MCP (9) coincide");
+  row.frame = *frame;
+  row.label.assign(*label);
+  row.head.reset();
+  ++rows_;
+  return true;
+}
+
+}  // namespace handloco

@@ -1,0 +1,51 @@
+#pragma once
+// Helpers for the importer tests: a scratch directory per test, small files
+// written from text or bytes, and an importer's rows collected.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "handloco/import/import_source.hpp"
+#include "handloco/input_error.hpp"
+
+namespace handloco::test {
+
+// An empty directory named after the running test, under the build tree.
+inline std::filesystem::path scratch_dir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const auto dir = std::filesystem::path(HANDLOCO_BINARY_DIR) / "test_import_scratch" /
+                   (std::string(info->test_suite_name()) + "." + info->name());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+inline std::filesystem::path write_text(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+inline std::vector<CaptureRow> all_rows(ImportSource& source) {
+  std::vector<CaptureRow> rows;
+  CaptureRow row;
+  while (source.next(row)) rows.push_back(row);
+  return rows;
+}
+
+// The InputError message `run` throws; fails the test if it throws none.
+inline std::string input_error_of(const std::function<void()>& run) {
+  try {
+    run();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no InputError";
+  return {};
+}
+
+}  // namespace handloco::test

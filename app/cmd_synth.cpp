@@ -1,0 +1,201 @@
+// handloco synth: synthetic hand captures (independent frames, random
+// sequences, the scripted demo) from the kinematic hand of core/synth.
+
+#include <algorithm>
+#include <array>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include "command.hpp"
+#include "handloco/atomic_file.hpp"
+#include "handloco/synth/demo.hpp"
+#include "handloco/synth/frames.hpp"
+#include "handloco/synth/sequence.hpp"
+
+namespace handloco::app {
+namespace {
+
+struct SynthFlags {
+  std::filesystem::path out;
+  std::optional<std::int64_t> frames;
+  std::optional<double> sequence_s;
+  bool demo = false;
+  std::uint64_t seed = 1;
+  double rate_hz = 90.0;
+  std::string hands = "left,right";
+  std::string main_hand;  // empty: right if written, else the one hand written
+  std::string families;
+  bool no_noise = false;
+  std::filesystem::path events;
+};
+
+std::vector<Hand> parse_hands(const std::string& list) {
+  std::vector<Hand> hands;
+  std::stringstream ss(list);
+  std::string name;
+  while (std::getline(ss, name, ',')) {
+    const auto h = hand_from_name(name);
+    if (!h) throw std::invalid_argument("'" + name + "' is not a hand (left or right)");
+    for (Hand seen : hands) {
+      if (seen == *h) throw std::invalid_argument("hand '" + name + "' given twice");
+    }
+    hands.push_back(*h);
+  }
+  if (hands.empty()) throw std::invalid_argument("no hand given");
+  return hands;
+}
+
+// CLI11 check: the message on failure, "" when valid.
+template <typename Parse>
+std::function<std::string(const std::string&)> parses(Parse parse) {
+  return [parse](const std::string& value) {
+    try {
+      parse(value);
+      return std::string();
+    } catch (const std::invalid_argument& error) {
+      return std::string(error.what());
+    }
+  };
+}
+
+std::string family_list() {
+  std::string s;
+  for (const synth::FamilyInfo& info : synth::kFamilies) {
+    s += "  " + std::string(info.name) + std::string(16 - std::min<std::size_t>(15, info.name.size()), ' ') +
+         std::string(synth::class_label(info.target)) + (info.hard_negative ? ", hard negative" : "") + ": " +
+         std::string(info.description) + "\n";
+  }
+  return s;
+}
+
+int run(const SynthFlags& f) {
+  const std::vector<Hand> hands = parse_hands(f.hands);
+  const synth::FamilyMix mix =
+      f.families.empty() ? synth::FamilyMix::all() : synth::FamilyMix::balanced(synth::parse_families(f.families));
+  const synth::TrackerNoise noise = f.no_noise ? synth::TrackerNoise::none() : synth::TrackerNoise{};
+  std::ostringstream rate;
+  rate << f.rate_hz;
+  std::vector<std::pair<std::string, std::string>> settings = {
+      {"seed", std::to_string(f.demo ? synth::kDemoNoiseSeed : f.seed)},
+      {"rate_hz", rate.str()},
+      {"noise", f.no_noise ? "none" : "default"}};
+
+  synth::CaptureCounts counts;
+  std::optional<synth::Sequence> sequence;
+  if (f.frames) {
+    synth::FrameSynthOptions o;
+    o.seed = f.seed;
+    o.frames = *f.frames;
+    o.rate_hz = f.rate_hz;
+    o.hands = hands;
+    o.mix = mix;
+    o.noise = noise;
+    o.noise.dropouts_per_second = 0.0;
+    settings.emplace_back("mode", "frames");
+    settings.emplace_back("families", f.families.empty() ? "all" : f.families);
+    counts = synth::write_synth_capture(f.out, synth::synth_metadata("handloco synth: independent frames", settings),
+                                [&](const synth::RowSink& sink) { synthesize_frames(o, sink); });
+  } else {
+    if (f.demo) {
+      sequence = synth::demo_sequence(f.rate_hz);
+      settings.emplace_back("mode", "demo");
+    } else {
+      synth::SequenceOptions o;
+      o.seed = f.seed;
+      o.duration_s = *f.sequence_s;
+      o.rate_hz = f.rate_hz;
+      o.hands = hands;
+      const bool has_right = std::find(hands.begin(), hands.end(), Hand::Right) != hands.end();
+      o.main_hand = !f.main_hand.empty() ? *hand_from_name(f.main_hand) : (has_right ? Hand::Right : hands.front());
+      o.mix = mix;
+      o.noise = noise;
+      sequence = synth::random_sequence(o);
+      settings.emplace_back("mode", "sequence");
+      settings.emplace_back("main_hand", std::string(hand_name(o.main_hand)));
+      settings.emplace_back("families", f.families.empty() ? "all" : f.families);
+    }
+    const std::uint64_t noise_seed = f.demo ? synth::kDemoNoiseSeed : f.seed;
+    const synth::TrackerNoise render_noise = noise;
+    counts = synth::write_synth_capture(f.out, synth::synth_metadata(sequence->description, settings),
+                                [&](const synth::RowSink& sink) {
+                                  synth::render_sequence(*sequence, render_noise, noise_seed, sink);
+                                });
+    if (!f.events.empty()) write_file_atomically(f.events, synth::events_csv(*sequence));
+  }
+
+  std::cout << "synth: " << counts.rows << " rows (";
+  bool first = true;
+  for (const auto& [label, n] : counts.by_label) {
+    std::cout << (first ? "" : ", ") << label << ' ' << n;
+    first = false;
+  }
+  std::cout << ") -> " << f.out.string();
+  if (sequence && !f.events.empty()) std::cout << ", events -> " << f.events.string();
+  std::cout << '\n';
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_synth_command(CLI::App& app, Action& action) {
+  auto flags = std::make_shared<SynthFlags>();
+  auto* cmd = app.add_subcommand(
+      "synth",
+      "Synthesize labelled hand captures (capture CSV v1, space: stage) from the kinematic hand calibrated on "
+      "real Quest poses: independent frames (--frames), a random session (--sequence) or the scripted demo "
+      "(--demo). See docs/synthesizer.md.");
+  cmd->add_option("--out", flags->out, "output capture file (written as FILE.partial, then renamed)")
+      ->option_text("FILE REQUIRED")
+      ->required();
+  auto* frames = cmd->add_option("--frames", flags->frames, "independent frames: N frames, one row per hand each")
+                     ->check(CLI::PositiveNumber)
+                     ->option_text("N");
+  auto* sequence = cmd->add_option("--sequence", flags->sequence_s,
+                                   "a random session this long: gestures with transitions, the main hand's fist "
+                                   "translating and pointing turning, the other hand doing unknown things")
+                       ->check(CLI::Range(0.001, 86400.0))
+                       ->option_text("SECONDS");
+  auto* demo = cmd->add_flag("--demo", flags->demo,
+                             "the scripted 30 s demo session (assets/captures/demo.capture.csv; --seed, --hands "
+                             "and --families do not apply)");
+  frames->excludes(sequence)->excludes(demo);
+  sequence->excludes(demo);
+  cmd->add_option("--seed", flags->seed, "random seed: the same seed and options give identical files")
+      ->option_text("S (default: 1)");
+  cmd->add_option("--rate", flags->rate_hz, "frame rate of the timestamps")
+      ->check(CLI::Range(1.0, 1000.0))
+      ->option_text("HZ (default: 90)");
+  cmd->add_option("--hands", flags->hands, "hands to write, comma-separated, in row order")
+      ->check(parses(parse_hands))
+      ->option_text("left,right (default)");
+  cmd->add_option("--main-hand", flags->main_hand,
+                  "--sequence: the locomotion hand (fist, pointing, hard negatives); the other only does unknown "
+                  "things")
+      ->check(CLI::IsMember({"left", "right"}))
+      ->option_text("left|right (default: right, or the only hand written)");
+  cmd->add_option("--families", flags->families,
+                  "gesture families to draw, comma-separated: names below, or fist, pointing, unknown (all unknown "
+                  "families), hard-negatives; classes are balanced")
+      ->check(parses([](const std::string& s) { synth::parse_families(s); }))
+      ->option_text("LIST (default: all)");
+  cmd->add_flag("--no-noise", flags->no_noise, "no tracker noise: exact poses, every joint valid, no dropouts");
+  cmd->add_option("--events", flags->events,
+                  "--sequence/--demo: also write the segments' exact times (onsets) and dropouts as CSV")
+      ->option_text("FILE");
+  cmd->footer("Gesture families (class; hard negatives are drawn twice as often):\n" + family_list());
+
+  // Runs inside parsing, so these usage errors exit 2 like CLI11's own.
+  cmd->callback([&action, flags] {
+    if (!flags->frames && !flags->sequence_s && !flags->demo) {
+      throw CLI::RequiredError("one of --frames N, --sequence SECONDS or --demo");
+    }
+    if (flags->frames && !flags->events.empty()) throw CLI::ValidationError("--events", "needs --sequence or --demo");
+    action = [flags] { return run(*flags); };
+  });
+}
+
+}  // namespace handloco::app

@@ -1,0 +1,69 @@
+#pragma once
+// The label rule: which class a synthetic hand pose belongs to, decided from
+// its joint angles alone (the same for every hand size, arm pose and family),
+// and when it is too close to a class boundary to be labelled at all.
+//
+//   fist     = every long finger curled, and the thumb not sticking out
+//              (a thumbs-up is not a fist)
+//   pointing = index extended, middle, ring and little curled, and the thumb
+//              not spread into an "L"
+//   unknown  = neither
+//
+// Each predicate is three-valued: yes, no, or "maybe" inside a band around
+// its threshold, combined with Kleene logic (AND: no if any no, yes if all
+// yes, else maybe). A pose is `fist` when the fist predicate is yes,
+// `pointing` when that one is yes, `unknown` when both are no, and
+// `excluded` otherwise. The bands are in PoseRuleThresholds; the numbers are
+// justified in docs/synthesizer.md.
+
+#include <optional>
+#include <string_view>
+
+#include "handloco/synth/hand_pose.hpp"
+
+namespace handloco::synth {
+
+enum class GestureClass : std::uint8_t { Fist, Pointing, Unknown };
+
+constexpr std::string_view class_label(GestureClass c) {
+  return c == GestureClass::Fist ? "fist" : (c == GestureClass::Pointing ? "pointing" : "unknown");
+}
+inline constexpr std::string_view kExcludedLabel = "excluded";
+
+enum class Truth : std::uint8_t { No, Maybe, Yes };
+
+// Degrees. A finger is curled (yes) when MCP >= curled_mcp and
+// PIP >= curled_pip, not curled (no) when MCP <= uncurled_mcp or
+// PIP <= uncurled_pip, maybe in between; extended likewise. The thumb's
+// direction (thumb_proximal -> thumb_tip) is measured as its angle from the
+// wrist frame's radial axis (-X for a right hand): a thumbs-up or an L points
+// along it, a thumb over, beside or inside a fist points along the fingers or
+// across them.
+struct PoseRuleThresholds {
+  float curled_mcp = 45.0f, curled_pip = 70.0f;
+  float uncurled_mcp = 30.0f, uncurled_pip = 50.0f;
+  float extended_mcp = 30.0f, extended_pip = 30.0f;
+  float unextended_mcp = 50.0f, unextended_pip = 50.0f;
+  // fist: thumb in (yes) at >= thumb_in_deg, out (no) at <= thumb_out_deg
+  float thumb_in_deg = 55.0f, thumb_out_deg = 40.0f;
+  // pointing: thumb not an L (yes) at >= not_l_deg, an L (no) at <= l_deg
+  float not_l_deg = 35.0f, l_deg = 25.0f;
+};
+
+inline constexpr PoseRuleThresholds kPoseRule{};
+
+Truth finger_curled(const FingerAngles& f, const PoseRuleThresholds& t = kPoseRule);
+Truth finger_extended(const FingerAngles& f, const PoseRuleThresholds& t = kPoseRule);
+// The thumb's angle from the radial axis, degrees, on the reference skeleton.
+float thumb_radial_angle(const HandPose& pose);
+
+Truth is_fist(const HandPose& pose, const PoseRuleThresholds& t = kPoseRule);
+Truth is_pointing(const HandPose& pose, const PoseRuleThresholds& t = kPoseRule);
+
+// The class, or nullopt for a pose the rule calls ambiguous (`excluded`).
+std::optional<GestureClass> classify(const HandPose& pose, const PoseRuleThresholds& t = kPoseRule);
+
+// A frame's label: the class when it is clear, otherwise "excluded".
+std::string_view label_of(const HandPose& pose, const PoseRuleThresholds& t = kPoseRule);
+
+}  // namespace handloco::synth

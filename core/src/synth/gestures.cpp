@@ -1,0 +1,405 @@
+// Gesture families (gestures.hpp): finger and thumb states, the families
+// built from them, and family mixes.
+
+#include "handloco/synth/gestures.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "handloco/synth/kinematics.hpp"
+#include "handloco/synth/random.hpp"
+#include "handloco/synth/reference_hand.hpp"
+
+namespace handloco::synth {
+
+namespace {
+
+// ------------------------------------------------------------ finger states
+
+// Offsets drawn uniformly around a base finger, degrees. The DIP follows the
+// PIP (kDipPerPip) plus a little independent play.
+struct FingerSpread {
+  float mcp_lo, mcp_hi;
+  float pip_lo, pip_hi;
+  float abduction = 4.0f;  // +-
+  float dip_sd = 4.0f;
+};
+
+FingerAngles around(const FingerAngles& base, const FingerSpread& s, Rng& rng) {
+  FingerAngles f;
+  f.mcp_flexion = base.mcp_flexion + rng.uniformf(s.mcp_lo, s.mcp_hi);
+  f.mcp_abduction = base.mcp_abduction + rng.uniformf(-s.abduction, s.abduction);
+  f.pip_flexion = base.pip_flexion + rng.uniformf(s.pip_lo, s.pip_hi);
+  f.dip_flexion = base.dip_flexion + kDipPerPip * (f.pip_flexion - base.pip_flexion) +
+                  static_cast<float>(rng.normal(0.0, s.dip_sd));
+  return f;
+}
+
+const FingerAngles& real(QuestPose p, Finger f) { return quest_pose_angles(p).finger(f); }
+
+// How tightly a curled finger closes. People's fists are more often looser
+// than the one Quest recording than tighter: Tight is centred on the real
+// pose, Looser opens toward the rule's "curled" threshold, Loose (5 %)
+// reaches into the boundary band: those draws are excluded, and keep the
+// rule's exclusion exercised.
+enum class Curl { Tight, Looser, Loose };
+
+Curl draw_curl(Rng& rng) {
+  const std::array<double, 3> w = {0.62, 0.33, 0.05};
+  return static_cast<Curl>(rng.weighted(w));
+}
+
+// Curled around a real pose's curled finger (the fist's, or the pointing
+// hand's middle, ring and little).
+FingerAngles curled_like(const FingerAngles& base, Curl curl, Rng& rng) {
+  switch (curl) {
+    case Curl::Tight: return around(base, {-11.0f, 11.0f, -9.0f, 9.0f}, rng);
+    case Curl::Looser: {
+      // Down to just past the rule's thresholds (MCP 45, PIP 70), not beyond.
+      const float mcp_lo = std::min(0.0f, std::max(-22.0f, kPoseRule.curled_mcp + 1.0f - base.mcp_flexion));
+      const float pip_lo = std::min(0.0f, std::max(-25.0f, kPoseRule.curled_pip + 2.0f - base.pip_flexion));
+      return around(base, {mcp_lo, 0.0f, pip_lo, 0.0f}, rng);
+    }
+    case Curl::Loose: break;
+  }
+  return around(base, {-30.0f, 5.0f, -40.0f, 0.0f}, rng);
+}
+
+FingerAngles curled(Finger f, Rng& rng, Curl curl = Curl::Tight) {
+  return curled_like(quest_pose_angles(QuestPose::Fist).finger(f), curl, rng);
+}
+// Extended: from slightly hyperextended to slightly bent.
+FingerAngles extended(Finger f, Rng& rng) {
+  FingerAngles base = real(QuestPose::Flat, f);
+  base.pip_flexion += 8.0f;
+  base.dip_flexion += kDipPerPip * 8.0f;
+  return around(base, {-18.0f, 20.0f, -10.0f, 12.0f}, rng);
+}
+// Extended but possibly well bent: reaches into the boundary band.
+FingerAngles extended_loosely(Finger f, Rng& rng) {
+  return around(real(QuestPose::Flat, f), {-10.0f, 40.0f, 0.0f, 45.0f}, rng);
+}
+FingerAngles relaxed(Finger f, Rng& rng) { return around(real(QuestPose::Relax, f), {-12.0f, 12.0f, -12.0f, 12.0f}, rng); }
+FingerAngles half_curled(Finger f, Rng& rng) {
+  const FingerAngles base{32.0f, real(QuestPose::Fist, f).mcp_abduction * 0.5f, 42.0f, 28.0f};
+  return around(base, {-12.0f, 12.0f, -12.0f, 10.0f}, rng);
+}
+FingerAngles clawed(Finger f, Rng& rng) {
+  const FingerAngles base{0.0f, real(QuestPose::Flat, f).mcp_abduction, 85.0f, 57.0f};
+  return around(base, {-10.0f, 18.0f, -22.0f, 20.0f}, rng);
+}
+FingerAngles loosely_curled(Finger f, Rng& rng) {
+  const FingerAngles base{50.0f, real(QuestPose::Fist, f).mcp_abduction, 75.0f, 50.0f};
+  return around(base, {-12.0f, 15.0f, -15.0f, 15.0f}, rng);
+}
+FingerAngles random_finger(Rng& rng) {
+  FingerAngles f;
+  f.mcp_flexion = rng.uniformf(-15.0f, 90.0f);
+  f.mcp_abduction = rng.uniformf(-12.0f, 12.0f);
+  f.pip_flexion = rng.uniformf(0.0f, 105.0f);
+  f.dip_flexion = kDipPerPip * f.pip_flexion + static_cast<float>(rng.normal(0.0, 8.0));
+  return f;
+}
+
+// Spreads the fingers apart: the index radially, ring and little ulnarly.
+void spread(HandPose& p, float degrees) {
+  constexpr std::array<float, kLongFingerCount> share = {1.0f, 0.2f, -0.6f, -1.2f};
+  for (std::size_t i = 0; i < kLongFingerCount; ++i) p.fingers[i].mcp_abduction += share[i] * degrees;
+}
+
+// ------------------------------------------------------------- thumb states
+
+struct ThumbSpread {
+  float cmc_flexion, cmc_abduction, cmc_roll, mcp, ip;  // +- each
+};
+
+ThumbAngles around(const ThumbAngles& base, const ThumbSpread& s, Rng& rng) {
+  return {base.cmc_flexion + rng.uniformf(-s.cmc_flexion, s.cmc_flexion),
+          base.cmc_abduction + rng.uniformf(-s.cmc_abduction, s.cmc_abduction),
+          base.cmc_roll + rng.uniformf(-s.cmc_roll, s.cmc_roll), base.mcp_flexion + rng.uniformf(-s.mcp, s.mcp),
+          base.ip_flexion + rng.uniformf(-s.ip, s.ip)};
+}
+
+constexpr ThumbSpread kThumbPlay{7.0f, 6.0f, 2.0f, 10.0f, 10.0f};
+
+// The bases were placed by forward kinematics on the reference hand (see
+// docs/synthesizer.md): e.g. "beside" rests the thumb's pad on the side of
+// the index's middle phalanx; "up" and "l" point the thumb within about 35
+// and 20 degrees of the radial axis.
+ThumbAngles thumb_over(Rng& rng) { return around(quest_pose_angles(QuestPose::Fist).thumb, {8, 5, 2, 10, 12}, rng); }
+ThumbAngles thumb_beside(Rng& rng) { return around({22.0f, 5.0f, 0.0f, 10.0f, 15.0f}, {6, 5, 2, 10, 10}, rng); }
+ThumbAngles thumb_tucked_in(Rng& rng) { return around({62.0f, -10.0f, 0.0f, 35.0f, 45.0f}, {5, 5, 2, 10, 10}, rng); }
+ThumbAngles thumb_out(Rng& rng) { return around(quest_pose_angles(QuestPose::Point).thumb, {8, 8, 2, 10, 10}, rng); }
+ThumbAngles thumb_over_fingers(Rng& rng) { return around({50.0f, 0.0f, 0.0f, 10.0f, 45.0f}, {6, 6, 2, 10, 12}, rng); }
+// Resting on the curled middle finger (as in the ASL letter D).
+ThumbAngles thumb_on_middle(Rng& rng) { return around({45.0f, 8.0f, 0.0f, 5.0f, 20.0f}, {6, 6, 2, 8, 10}, rng); }
+ThumbAngles thumb_flat(Rng& rng) { return around(quest_pose_angles(QuestPose::Flat).thumb, {8, 6, 2, 8, 10}, rng); }
+ThumbAngles thumb_relaxed(Rng& rng) { return around(quest_pose_angles(QuestPose::Relax).thumb, kThumbPlay, rng); }
+ThumbAngles thumb_spread(Rng& rng) { return around({-5.0f, 35.0f, 0.0f, -15.0f, -5.0f}, {6, 10, 2, 8, 8}, rng); }
+ThumbAngles thumb_up(Rng& rng) { return around({-8.0f, 44.0f, 0.0f, -15.0f, -5.0f}, {6, 11, 2, 8, 8}, rng); }
+ThumbAngles thumb_l(Rng& rng) { return around({-7.0f, 56.0f, 0.0f, -10.0f, -3.0f}, {4, 4, 2, 5, 5}, rng); }
+ThumbAngles thumb_folded(Rng& rng) { return around({58.0f, -5.0f, 0.0f, 30.0f, 35.0f}, {5, 5, 2, 10, 10}, rng); }
+ThumbAngles thumb_random(Rng& rng) {
+  const JointLimits& l = kJointLimits;
+  return {rng.uniformf(l.cmc_flexion.min, l.cmc_flexion.max), rng.uniformf(l.cmc_abduction.min, l.cmc_abduction.max),
+          rng.uniformf(-5.0f, 5.0f), rng.uniformf(-30.0f, 50.0f), rng.uniformf(-10.0f, 70.0f)};
+}
+
+// ------------------------------------------------------------------ helpers
+
+using FingerState = FingerAngles (*)(Finger, Rng&);
+
+FingerAngles curled_tight(Finger f, Rng& rng) { return curled(f, rng); }
+
+HandPose with_fingers(FingerState index, FingerState middle, FingerState ring, FingerState little, Rng& rng) {
+  HandPose p;
+  p.finger(Finger::Index) = index(Finger::Index, rng);
+  p.finger(Finger::Middle) = middle(Finger::Middle, rng);
+  p.finger(Finger::Ring) = ring(Finger::Ring, rng);
+  p.finger(Finger::Little) = little(Finger::Little, rng);
+  return p;
+}
+
+// Around a real pose: each finger and the thumb jittered in place.
+HandPose around_real(QuestPose pose, Rng& rng) {
+  const HandPose& base = quest_pose_angles(pose);
+  HandPose p;
+  for (Finger f : kLongFingers) p.finger(f) = around(base.finger(f), {-8.0f, 8.0f, -8.0f, 8.0f}, rng);
+  p.thumb = around(base.thumb, kThumbPlay, rng);
+  return p;
+}
+
+float tip_gap(const HandPose& p) {
+  const HandJoints j = pose_right_hand(reference_skeleton(), p);
+  return (j[index_of(Joint::ThumbTip)].position - j[index_of(Joint::IndexTip)].position).norm();
+}
+
+// Index and thumb in a pinch: drawn until the tips are within 2 cm (centre
+// to centre on the reference hand; the pads touch near 1.2 cm).
+void pinch(HandPose& p, Rng& rng) {
+  for (int attempt = 0; attempt < 64; ++attempt) {
+    FingerAngles& index = p.finger(Finger::Index);
+    // MCP from 50 and PIP up to 50: the index is then clearly neither curled
+    // nor extended (pose_rule.hpp), so a pinch with the other fingers curled
+    // is a clean hard negative, not an ambiguous fist or pointing hand.
+    index.mcp_flexion = rng.uniformf(50.0f, 62.0f);
+    index.mcp_abduction = rng.uniformf(0.0f, 10.0f);
+    index.pip_flexion = rng.uniformf(34.0f, 50.0f);
+    index.dip_flexion = kDipPerPip * index.pip_flexion + rng.uniformf(-5.0f, 5.0f);
+    p.thumb = {rng.uniformf(40.0f, 56.0f), rng.uniformf(-8.0f, 12.0f), rng.uniformf(-2.0f, 2.0f),
+               rng.uniformf(-5.0f, 10.0f), rng.uniformf(-5.0f, 15.0f)};
+    if (tip_gap(p) < 0.02f || rng.is_centred()) return;
+  }
+}
+
+// --------------------------------------------------------------- families
+
+HandPose draw(Family family, Rng& rng) {
+  HandPose p;
+  switch (family) {
+    case Family::Fist: {
+      const Curl curl = draw_curl(rng);
+      for (Finger f : kLongFingers) p.finger(f) = curled(f, rng, curl);
+      const std::array<double, 3> w = {0.45, 0.35, 0.20};
+      switch (rng.weighted(w)) {
+        case 0: p.thumb = thumb_over(rng); break;
+        case 1: p.thumb = thumb_beside(rng); break;
+        default: p.thumb = thumb_tucked_in(rng); break;
+      }
+      break;
+    }
+    case Family::Pointing: {
+      const HandPose& real_point = quest_pose_angles(QuestPose::Point);
+      p.finger(Finger::Index) = rng.chance(0.06) ? extended_loosely(Finger::Index, rng)
+                                                : around(real_point.finger(Finger::Index), {-20, 20, -14, 14}, rng);
+      const Curl curl = draw_curl(rng);
+      for (Finger f : {Finger::Middle, Finger::Ring, Finger::Little}) p.finger(f) = curled_like(real_point.finger(f), curl, rng);
+      const std::array<double, 3> w = {0.4, 0.35, 0.25};
+      switch (rng.weighted(w)) {
+        case 0: p.thumb = thumb_out(rng); break;
+        case 1: p.thumb = thumb_over_fingers(rng); break;
+        default: p.thumb = thumb_on_middle(rng); break;
+      }
+      break;
+    }
+    case Family::Open:
+      p = with_fingers(extended, extended, extended, extended, rng);
+      spread(p, rng.uniformf(8.0f, 20.0f));
+      p.thumb = thumb_spread(rng);
+      break;
+    case Family::Flat:
+      p = around_real(QuestPose::Flat, rng);
+      spread(p, rng.uniformf(-3.5f, 3.5f));
+      p.thumb = thumb_flat(rng);
+      break;
+    case Family::Relaxed:
+      p = with_fingers(relaxed, relaxed, relaxed, relaxed, rng);
+      p.thumb = thumb_relaxed(rng);
+      break;
+    case Family::Claw:
+      p = with_fingers(clawed, clawed, clawed, clawed, rng);
+      p.thumb = around({20.0f, 15.0f, 0.0f, 20.0f, 40.0f}, kThumbPlay, rng);
+      break;
+    case Family::HalfCurl:
+      p = with_fingers(half_curled, half_curled, half_curled, half_curled, rng);
+      p.thumb = rng.chance(0.5) ? thumb_relaxed(rng) : thumb_beside(rng);
+      break;
+    case Family::Pinch: {
+      const std::array<double, 3> w = {0.4, 0.3, 0.3};
+      const std::size_t others = rng.weighted(w);
+      const FingerState state = others == 0 ? curled_tight : (others == 1 ? relaxed : half_curled);
+      p = with_fingers(state, state, state, state, rng);
+      pinch(p, rng);
+      break;
+    }
+    case Family::Ok:
+      p = with_fingers(extended, extended, extended, extended, rng);
+      spread(p, rng.uniformf(5.0f, 18.0f));
+      pinch(p, rng);
+      break;
+    case Family::V: {
+      p = with_fingers(extended, extended, curled_tight, curled_tight, rng);
+      const float apart = rng.uniformf(4.0f, 16.0f);
+      p.finger(Finger::Index).mcp_abduction += apart;
+      p.finger(Finger::Middle).mcp_abduction -= 0.5f * apart;
+      p.thumb = rng.chance(0.6) ? thumb_over_fingers(rng) : thumb_out(rng);
+      break;
+    }
+    case Family::Three:
+      p = with_fingers(extended, extended, extended, curled_tight, rng);
+      spread(p, rng.uniformf(0.0f, 12.0f));
+      p.thumb = rng.chance(0.6) ? thumb_folded(rng) : thumb_out(rng);
+      break;
+    case Family::Four:
+      p = with_fingers(extended, extended, extended, extended, rng);
+      spread(p, rng.uniformf(0.0f, 14.0f));
+      p.thumb = thumb_folded(rng);
+      break;
+    case Family::Vulcan:
+      p = around_real(QuestPose::Vulcan, rng);
+      break;
+    case Family::Horns:
+      p = around_real(QuestPose::Horns, rng);
+      if (rng.chance(0.3)) p.thumb = thumb_out(rng);
+      break;
+    case Family::Shaka:
+      p = around_real(QuestPose::Shaka, rng);
+      if (rng.chance(0.3)) p.thumb = thumb_spread(rng);
+      break;
+    case Family::ThumbsUp:
+      for (Finger f : kLongFingers) p.finger(f) = curled(f, rng);
+      p.thumb = thumb_up(rng);
+      break;
+    case Family::CallMe:
+      p = with_fingers(loosely_curled, loosely_curled, loosely_curled, extended, rng);
+      p.finger(Finger::Little).mcp_abduction -= rng.uniformf(5.0f, 15.0f);
+      p.thumb = rng.chance(0.5) ? thumb_spread(rng) : thumb_up(rng);
+      break;
+    case Family::L:
+      p = with_fingers(extended, curled_tight, curled_tight, curled_tight, rng);
+      p.thumb = thumb_l(rng);
+      break;
+    case Family::MiddleFinger:
+      p = with_fingers(curled_tight, extended, curled_tight, curled_tight, rng);
+      p.thumb = rng.chance(0.5) ? thumb_over(rng) : thumb_beside(rng);
+      break;
+    case Family::RingOut:
+      // The ring finger does not straighten alone: its neighbours follow a little.
+      p = with_fingers(curled_tight, loosely_curled, extended, loosely_curled, rng);
+      p.thumb = thumb_over(rng);
+      break;
+    case Family::LittleOut:
+      p = with_fingers(curled_tight, curled_tight, curled_tight, extended, rng);
+      p.thumb = rng.chance(0.5) ? thumb_over(rng) : thumb_beside(rng);
+      break;
+    case Family::IndexPlus: {
+      p = with_fingers(extended, curled_tight, curled_tight, curled_tight, rng);
+      const std::array<double, 3> w = {0.4, 0.3, 0.3};
+      const Finger other = std::array{Finger::Middle, Finger::Ring, Finger::Little}[rng.weighted(w)];
+      // Straight to well bent: the bent end is the boundary the model must learn.
+      p.finger(other) = around(real(QuestPose::Flat, other), {-10.0f, 32.0f, 0.0f, 38.0f}, rng);
+      p.thumb = rng.chance(0.5) ? thumb_out(rng) : thumb_over_fingers(rng);
+      break;
+    }
+    case Family::RandomCurl:
+      for (Finger f : kLongFingers) p.finger(f) = random_finger(rng);
+      p.thumb = thumb_random(rng);
+      break;
+  }
+  return clamped(p);
+}
+
+}  // namespace
+
+const FamilyInfo& family_info(Family f) { return kFamilies[static_cast<std::size_t>(f)]; }
+
+std::optional<Family> family_from_name(std::string_view name) {
+  for (const FamilyInfo& info : kFamilies) {
+    if (info.name == name) return info.family;
+  }
+  return std::nullopt;
+}
+
+HandPose sample_pose(Family family, Rng& rng) { return draw(family, rng); }
+
+HandPose canonical_pose(Family family) {
+  Rng centre = Rng::centred();
+  return draw(family, centre);
+}
+
+std::string_view family_label(Family family, const HandPose& pose) {
+  const auto c = classify(pose);
+  return c && *c == family_info(family).target ? class_label(*c) : kExcludedLabel;
+}
+
+FamilyMix FamilyMix::balanced(std::span<const Family> families) {
+  FamilyMix mix;
+  std::array<double, 3> class_weight{};  // sum of family weights per class
+  const auto own = [](Family f) { return family_info(f).hard_negative ? 2.0 : 1.0; };
+  for (Family f : families) class_weight[static_cast<std::size_t>(family_info(f).target)] += own(f);
+  for (Family f : families) {
+    mix.families.push_back(f);
+    mix.weights.push_back(own(f) / class_weight[static_cast<std::size_t>(family_info(f).target)]);
+  }
+  return mix;
+}
+
+FamilyMix FamilyMix::all() {
+  std::vector<Family> every;
+  for (const FamilyInfo& info : kFamilies) every.push_back(info.family);
+  return balanced(every);
+}
+
+Family FamilyMix::draw(Rng& rng) const { return families[rng.weighted(weights)]; }
+
+std::vector<Family> parse_families(std::string_view comma_list) {
+  std::vector<Family> out;
+  const auto add = [&](Family f) {
+    for (Family g : out) {
+      if (g == f) return;
+    }
+    out.push_back(f);
+  };
+  std::size_t start = 0;
+  while (start <= comma_list.size()) {
+    const std::size_t end = std::min(comma_list.find(',', start), comma_list.size());
+    const std::string_view name = comma_list.substr(start, end - start);
+    start = end + 1;
+    if (name.empty()) continue;
+    if (name == "unknown" || name == "hard-negatives") {
+      for (const FamilyInfo& info : kFamilies) {
+        if (info.target == GestureClass::Unknown && (name == "unknown" || info.hard_negative)) add(info.family);
+      }
+    } else if (const auto f = family_from_name(name)) {
+      add(*f);
+    } else {
+      throw std::invalid_argument("unknown gesture family '" + std::string(name) +
+                                  "' (see handloco synth --help for the list)");
+    }
+  }
+  if (out.empty()) throw std::invalid_argument("no gesture family given");
+  return out;
+}
+
+}  // namespace handloco::synth

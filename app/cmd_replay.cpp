@@ -1,47 +1,100 @@
-// handloco replay: a captured hand session through classifier and locomotion.
+// handloco replay: a captured session through classifier, gesture filter,
+// smoothing, locomotion and comfort.
 
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
+#include <string>
 
 #include "command.hpp"
+#include "handloco/config.hpp"
 #include "handloco/model_file.hpp"
 #include "handloco/replay.hpp"
 
 namespace handloco::app {
+namespace {
+
+// What the command line says; applied over the config file after parsing.
+struct ReplayFlags {
+  ReplayOptions options;
+  std::filesystem::path config;
+  std::optional<std::string> hand;
+  std::optional<Direction> direction;
+  std::optional<RotationFrame> rotation_frame;
+  std::optional<RotationAxes> rotation_axes;
+  bool no_filter = false;
+  bool no_smoothing = false;
+  bool no_comfort = false;
+};
+
+}  // namespace
 
 void add_replay_command(CLI::App& app, Action& action) {
-  auto options = std::make_shared<ReplayOptions>();
-  auto* cmd = app.add_subcommand("replay", "Replay a capture CSV through features -> MLP -> mode -> locomotion; "
-                                           "writes DIR/trajectory.csv and DIR/summary.json");
-  cmd->add_option("--capture", options->capture, "capture CSV v1 file")->option_text("FILE REQUIRED")->required();
-  cmd->add_option("--model", options->model, "model JSON (handloco-model/1)")->option_text("FILE REQUIRED")->required();
-  cmd->add_option("--out", options->out_dir, "output directory")->option_text("DIR REQUIRED")->required();
-  const std::map<std::string, Hand> hands{{"left", Hand::Left}, {"right", Hand::Right}};
-  cmd->add_option("--hand", options->hand, "the locomotion hand: left or right")
-      ->transform(CLI::CheckedTransformer(hands, CLI::ignore_case))
-      ->option_text("left|right (default: right)");
+  auto flags = std::make_shared<ReplayFlags>();
+  ReplayOptions& options = flags->options;
+  auto* cmd = app.add_subcommand("replay",
+                                 "Replay a capture CSV through features -> MLP -> gesture filter -> smoothing -> "
+                                 "locomotion -> comfort; writes DIR/trajectory.csv and DIR/summary.json");
+  cmd->add_option("--capture", options.capture, "capture CSV v1 file")->option_text("FILE REQUIRED")->required();
+  cmd->add_option("--model", options.model, "model JSON (handloco-model/1)")->option_text("FILE REQUIRED")->required();
+  cmd->add_option("--out", options.out_dir, "output directory")->option_text("DIR REQUIRED")->required();
+  cmd->add_option("--events", options.events,
+                  "`handloco synth --events` file of this capture: activation latencies from its exact onsets")
+      ->option_text("FILE");
+  cmd->add_option("--config", flags->config,
+                  "config JSON (handloco-config/1; see `handloco config --print-defaults`); the flags below "
+                  "override it")
+      ->option_text("FILE (default: the built-in defaults)");
+  cmd->add_option("--hand", flags->hand,
+                  "the locomotion hand: left, right, or either (the first to engage holds it)")
+      ->check(CLI::IsMember({"left", "right", "either"}, CLI::ignore_case))
+      ->option_text("left|right|either (default: config, right)");
   const std::map<std::string, Direction> directions{{"viewpoint", Direction::ViewpointFollowsHand},
                                                     {"world", Direction::WorldFollowsHand}};
-  cmd->add_option("--direction", options->pipeline.locomotion.direction,
+  cmd->add_option("--direction", flags->direction,
                   "viewpoint: the view follows the hand (the reference); world: the world follows the hand")
       ->transform(CLI::CheckedTransformer(directions, CLI::ignore_case))
-      ->option_text("viewpoint|world (default: viewpoint)");
+      ->option_text("viewpoint|world (default: config, viewpoint)");
   const std::map<std::string, RotationFrame> frames{{"tracking", RotationFrame::Tracking},
                                                     {"reference", RotationFrame::Reference}};
-  cmd->add_option("--rotation-frame", options->pipeline.locomotion.rotation_frame,
+  cmd->add_option("--rotation-frame", flags->rotation_frame,
                   "tracking: the view turns as the hand turned in tracking space; reference: the "
                   "paper's (q_w0^-1 q_wt) q_v0")
       ->transform(CLI::CheckedTransformer(frames, CLI::ignore_case))
-      ->option_text("tracking|reference (default: tracking)");
+      ->option_text("tracking|reference (default: config, tracking)");
+  const std::map<std::string, RotationAxes> axes{
+      {"full", RotationAxes::Full}, {"yaw", RotationAxes::Yaw}, {"yaw_pitch", RotationAxes::YawPitch}};
+  cmd->add_option("--rotation-axes", flags->rotation_axes,
+                  "full: the hand's whole 3-D turn (the reference); yaw: only about up; yaw_pitch: no roll")
+      ->transform(CLI::CheckedTransformer(axes, CLI::ignore_case))
+      ->option_text("full|yaw|yaw_pitch (default: config, full)");
+  cmd->add_flag("--no-filter", flags->no_filter,
+                "skip the gesture filter: the per-frame argmax decides the mode (the reference design)");
+  cmd->add_flag("--no-smoothing", flags->no_smoothing, "skip the One Euro filter on the wrist");
+  cmd->add_flag("--no-comfort", flags->no_comfort, "skip the speed/acceleration caps and the vignette");
 
-  cmd->callback([&action, options] {
-    action = [options] {
-      const GestureModel model = load_model(options->model);
-      const nlohmann::json summary = run_replay(model, *options);
-      std::cout << "replay: " << summary["frames"].get<std::size_t>() << " frames of the "
-                << summary["hand"].get<std::string>() << " hand -> " << (options->out_dir / "trajectory.csv").string()
-                << ", " << (options->out_dir / "summary.json").string() << '\n';
+  cmd->callback([&action, flags] {
+    action = [flags] {
+      ReplayOptions& o = flags->options;
+      // The config (file or defaults) first, then the flags over it.
+      o.pipeline = flags->config.empty() ? default_config() : load_config(flags->config);
+      o.hand = o.pipeline.hand;
+      if (flags->hand) o.hand = *hand_choice_from_name(CLI::detail::to_lower(*flags->hand));
+      if (flags->direction) o.pipeline.locomotion.direction = *flags->direction;
+      if (flags->rotation_frame) o.pipeline.locomotion.rotation_frame = *flags->rotation_frame;
+      if (flags->rotation_axes) o.pipeline.locomotion.rotation_axes = *flags->rotation_axes;
+      if (flags->no_filter) o.pipeline.filter.enabled = false;
+      if (flags->no_smoothing) o.pipeline.smoothing.enabled = false;
+      if (flags->no_comfort) o.pipeline.comfort.enabled = false;
+
+      const GestureModel model = load_model(o.model);
+      const nlohmann::json summary = run_replay(model, o);
+      const std::string hand = summary["hand"].get<std::string>();
+      std::cout << "replay: " << summary["frames"].get<std::size_t>() << " frames of "
+                << (hand == "either" ? "either hand" : "the " + hand + " hand") << " -> "
+                << (o.out_dir / "trajectory.csv").string()
+                << ", " << (o.out_dir / "summary.json").string() << '\n';
       return kExitOk;
     };
   });

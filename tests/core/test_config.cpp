@@ -1,0 +1,155 @@
+// The configuration file: the printed defaults are complete and valid and read
+// back to the same parameters; a partial file keeps the defaults elsewhere;
+// unknown keys, wrong types and out-of-range values are errors naming the
+// file, the line and the key path.
+
+#include "handloco/config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "handloco/input_error.hpp"
+
+namespace handloco {
+namespace {
+
+// One directory per test: ctest runs the tests of this file in parallel processes.
+std::filesystem::path write(const std::string& name, const std::string& text) {
+  const auto dir = std::filesystem::temp_directory_path() / "handloco_test_config" /
+                   ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  std::filesystem::create_directories(dir);
+  const auto path = dir / name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+// The message of the InputError that reading `text` throws ("" if none).
+std::string error_of(const std::string& text, std::int64_t* line = nullptr) {
+  try {
+    load_config(write("bad.json", text));
+  } catch (const InputError& e) {
+    if (line != nullptr) *line = e.line();
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Config, PrintedDefaultsReadBackToTheDefaults) {
+  const PipelineParams defaults = default_config();
+  const std::string text = config_text(defaults);
+  const PipelineParams back = load_config(write("defaults.json", text));
+  EXPECT_EQ(config_text(back), text);  // every key, every value
+  EXPECT_TRUE(back.filter.enabled);
+  EXPECT_TRUE(back.smoothing.enabled);
+  EXPECT_TRUE(back.comfort.enabled);
+}
+
+TEST(Config, PrintedDefaultsNameEveryParameter) {
+  const auto j = nlohmann::json::parse(config_text(default_config()));
+  for (const char* key : {"format", "hand", "handover_ms", "timing", "quality", "gesture_filter", "smoothing",
+                          "locomotion", "comfort"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["format"], "handloco-config/1");
+  EXPECT_EQ(j["gesture_filter"].size(), 7u);
+  EXPECT_EQ(j["smoothing"]["position"].size(), 3u);
+  EXPECT_EQ(j["locomotion"].size(), 8u);
+  EXPECT_EQ(j["locomotion"]["speed_gain"].size(), 9u);
+  EXPECT_EQ(j["comfort"].size(), 6u);
+  EXPECT_EQ(j["comfort"]["vignette"].size(), 5u);
+}
+
+TEST(Config, NonDefaultValuesRoundTrip) {
+  PipelineParams p = default_config();
+  p.hand = HandChoice::either();
+  p.locomotion.direction = Direction::WorldFollowsHand;
+  p.locomotion.rotation_frame = RotationFrame::Reference;
+  p.locomotion.rotation_axes = RotationAxes::YawPitch;
+  p.locomotion.translation_gain = 2.5;
+  p.locomotion.speed_gain.enabled = true;
+  p.locomotion.level_horizon = true;
+  p.comfort.max_angular_speed_dps = 45.0;
+  p.comfort.decelerate_on_stop = false;
+  p.filter.dwell_ms = 55.5;
+  p.smoothing.position.beta = 3.25;
+  p.untracked_wrist_is_low_confidence = true;
+  const std::string text = config_text(p);
+  EXPECT_EQ(config_text(load_config(write("custom.json", text))), text);
+}
+
+TEST(Config, APartialFileKeepsTheOtherDefaults) {
+  const PipelineParams p = load_config(write("partial.json", R"({"comfort": {"max_linear_speed_mps": 0.8}, "hand": "left"})"));
+  EXPECT_EQ(p.comfort.max_linear_speed_mps, 0.8);
+  EXPECT_EQ(p.hand, HandChoice(Hand::Left));
+  PipelineParams expected = default_config();
+  expected.comfort.max_linear_speed_mps = 0.8;
+  expected.hand = Hand::Left;
+  EXPECT_EQ(config_text(p), config_text(expected));
+  EXPECT_EQ(config_text(load_config(write("empty.json", "{}"))), config_text(default_config()));
+}
+
+TEST(Config, UnknownKeyNamesFileLineAndPath) {
+  std::int64_t line = 0;
+  const std::string what = error_of("{\n  \"comfort\": {\n    \"max_linear_sped_mps\": 1.0\n  }\n}\n", &line);
+  EXPECT_EQ(line, 3);
+  EXPECT_NE(what.find("bad.json:3: comfort.max_linear_sped_mps: unknown key"), std::string::npos) << what;
+  EXPECT_NE(what.find("max_linear_speed_mps"), std::string::npos) << what;  // lists the known keys
+  EXPECT_NE(error_of(R"({"colour": 1})").find("colour: unknown key"), std::string::npos);
+}
+
+TEST(Config, OutOfRangeAndWrongTypeAreErrors) {
+  std::int64_t line = 0;
+  std::string what = error_of("{\"comfort\": {\n\"max_linear_speed_mps\": -1}}", &line);
+  EXPECT_EQ(line, 2);
+  EXPECT_NE(what.find("comfort.max_linear_speed_mps: must be > 0 and <= 100, got -1"), std::string::npos) << what;
+  what = error_of(R"({"gesture_filter": {"enter_probability": 1.5}})");
+  EXPECT_NE(what.find("gesture_filter.enter_probability: must be > 0 and <= 1, got 1.5"), std::string::npos) << what;
+  what = error_of(R"({"gesture_filter": {"enter_probability": 0.6, "exit_probability": 0.7}})");
+  EXPECT_NE(what.find("gesture_filter.exit_probability: must be <= enter_probability (0.6), got 0.7"),
+            std::string::npos)
+      << what;
+  what = error_of(R"({"smoothing": {"enabled": "yes"}})");
+  EXPECT_NE(what.find("smoothing.enabled: must be true or false, got \"yes\""), std::string::npos) << what;
+  what = error_of(R"({"locomotion": {"rotation_axes": "roll"}})");
+  EXPECT_NE(what.find("locomotion.rotation_axes: must be one of \"full\", \"yaw\", \"yaw_pitch\""), std::string::npos)
+      << what;
+  what = error_of(R"({"hand": "both"})");
+  EXPECT_NE(what.find("hand: must be one of \"left\", \"right\", \"either\""), std::string::npos) << what;
+  what = error_of(R"({"locomotion": {"speed_gain": {"slow_speed_mps": 0.6}}})");
+  EXPECT_NE(what.find("locomotion.speed_gain.fast_speed_mps: must be > slow_speed_mps (0.6)"), std::string::npos)
+      << what;
+  what = error_of(R"({"comfort": {"vignette": {"start_angular_speed_dps": 90}}})");
+  EXPECT_NE(what.find("comfort.vignette.full_angular_speed_dps: must be > start_angular_speed_dps"), std::string::npos)
+      << what;
+  what = error_of(R"({"timing": {"max_frame_gap_ms": 0}})");
+  EXPECT_NE(what.find("timing.max_frame_gap_ms: must be > 0"), std::string::npos) << what;
+  what = error_of(R"({"smoothing": {"position": {"beta": -2}}})");
+  EXPECT_NE(what.find("smoothing.position.beta: must be >= 0"), std::string::npos) << what;
+  what = error_of(R"({"comfort": 3})");
+  EXPECT_NE(what.find("comfort: must be an object"), std::string::npos) << what;
+  what = error_of("[1, 2]");
+  EXPECT_NE(what.find("must be an object"), std::string::npos) << what;
+}
+
+TEST(Config, FormatAndSyntax) {
+  EXPECT_NE(error_of(R"({"format": "handloco-config/2"})").find("format: unsupported \"handloco-config/2\""),
+            std::string::npos);
+  std::int64_t line = 0;
+  const std::string what = error_of("{\n  \"hand\": \"left\",\n  oops\n}", &line);
+  EXPECT_EQ(line, 3);
+  EXPECT_NE(what.find("invalid JSON"), std::string::npos) << what;
+}
+
+TEST(Config, MissingFileIsAnError) {
+  try {
+    load_config("/no/such/config.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/no/such/config.json: config file not found"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace handloco

@@ -1,5 +1,11 @@
 # The handloco command: one small file per subcommand.
-add_executable(handloco main.cpp cmd_replay.cpp)
+add_executable(handloco main.cpp cmd_replay.cpp cmd_config.cpp cmd_tune_filter.cpp cmd_train.cpp cmd_eval.cpp cmd_import.cpp cmd_synth.cpp)
 target_link_libraries(handloco PRIVATE handloco::core CLI11::CLI11)
 handloco_warnings(handloco)
 install(TARGETS handloco EXPORT handlocoTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# `handloco cloud` (point-cloud files, the bundled scene) needs render/.
+if(HANDLOCO_WITH_RENDER)
+  target_sources(handloco PRIVATE cmd_cloud.cpp)
+  target_link_libraries(handloco PRIVATE handloco::render handloco::pcl_reference)
+  target_compile_definitions(handloco PRIVATE HANDLOCO_HAS_RENDER=1)
+endif()

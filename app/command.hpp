@@ -16,5 +16,18 @@ using Action = std::function<int()>;
 
 // Adds the `replay` subcommand; `action` is set to run it.
 void add_replay_command(CLI::App& app, Action& action);
+// Adds `config` (print the default configuration file, check one).
+void add_config_command(CLI::App& app, Action& action);
+// Adds `tune-filter` (the gesture filter measured over a grid of settings on labelled captures).
+void add_tune_filter_command(CLI::App& app, Action& action);
+// Adds `train` (the reference recipe on labelled captures) and `eval` (metrics of a model on them).
+void add_train_command(CLI::App& app, Action& action);
+void add_eval_command(CLI::App& app, Action& action);
+// Adds `import` (other hand-data formats -> capture CSV v1).
+void add_import_command(CLI::App& app, Action& action);
+// Adds `synth` (synthetic hand captures: frames, sequences, the demo session).
+void add_synth_command(CLI::App& app, Action& action);
+// Adds `cloud` (point-cloud info / convert, the warehouse scene); built only with HANDLOCO_WITH_RENDER.
+void add_cloud_command(CLI::App& app, Action& action);
 
 }  // namespace handloco::app

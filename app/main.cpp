@@ -15,6 +15,15 @@ int main(int argc, char** argv) {
 
   Action action;
   add_replay_command(app, action);
+  add_config_command(app, action);
+  add_tune_filter_command(app, action);
+  add_train_command(app, action);
+  add_eval_command(app, action);
+  add_import_command(app, action);
+  add_synth_command(app, action);
+#ifdef HANDLOCO_HAS_RENDER
+  add_cloud_command(app, action);
+#endif
 
   try {
     app.parse(argc, argv);

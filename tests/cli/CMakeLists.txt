@@ -43,3 +43,174 @@ cli_case(replay_runs EXIT 0 STDOUT "144 frames of the right hand"
   ARGS replay --capture ${fixtures}/session.capture.csv --model ${fixtures}/model.json --out ${out}/ok)
 cli_case(replay_left_has_no_frames EXIT 1 STDERR "no frames of the left hand" ARGS replay
   --capture ${fixtures}/session.capture.csv --model ${fixtures}/model.json --out ${out}/left --hand left)
+
+# handloco import. Small inputs are written here at configure time; the cases
+# on the real sets in ../shared are disabled (ctest: "Not Run (Disabled)")
+# when ../shared is absent.
+set(import_in ${CMAKE_CURRENT_BINARY_DIR}/import_fixtures)
+set(import_out ${out}/import)
+# A made-up 2-D hand (not from ../shared): landmark i at x = (i mod 5) / 10 - 0.2,
+# y = -(1 + i / 5) * 0.15, written in hundredths; the last pair is set apart
+# so that one file can spoil it.
+set(coords "")
+foreach(i RANGE 19)
+  math(EXPR x "(${i} % 5) * 10 - 20")
+  math(EXPR y "0 - (1 + ${i} / 5) * 15")
+  string(APPEND coords ",${x}e-2,${y}e-2")
+endforeach()
+file(WRITE ${import_in}/two_rows.csv "1${coords},0,-60e-2\n2${coords},0,-75e-2\n")
+file(WRITE ${import_in}/bad_label.csv "1${coords},0,-60e-2\n77${coords},0,-60e-2\n")
+file(WRITE ${import_in}/short_row.csv "1${coords},0,-60e-2\n0${coords},0,-60e-2\n1,0.5,0.5\n")
+file(WRITE ${import_in}/bad_number.csv "1${coords},0,-0.6x\n")
+cli_case(import_help EXIT 0 STDOUT "IN.*OUT.*--from.*--hand.*--aspect" ARGS import --help)
+cli_case(import_missing_from EXIT 2 STDERR "--from" ARGS import ${import_in}/two_rows.csv ${import_out}/x.capture.csv)
+cli_case(import_unknown_format EXIT 2 STDERR "--from" ARGS import --from csv ${import_in}/two_rows.csv ${import_out}/x.capture.csv)
+cli_case(import_missing_out EXIT 2 STDERR "OUT" ARGS import --from mediapipe2d ${import_in}/two_rows.csv)
+cli_case(import_hand_not_for_handpose EXIT 2 STDERR "--hand applies to the MediaPipe formats only"
+  ARGS import --from handpose --hand left ${import_in} ${import_out}/x.capture.csv)
+cli_case(import_aspect_not_for_2d EXIT 2 STDERR "--aspect applies to mediapipe-asl only"
+  ARGS import --from mediapipe2d --aspect 0.75 ${import_in}/two_rows.csv ${import_out}/x.capture.csv)
+cli_case(import_out_is_in EXIT 2 STDERR "OUT is the input file"
+  ARGS import --from mediapipe2d ${import_in}/two_rows.csv ${import_in}/two_rows.csv)
+cli_case(import_missing_input EXIT 1 STDERR "no_such\\.csv: file does not exist"
+  ARGS import --from mediapipe2d ${import_in}/no_such.csv ${import_out}/x.capture.csv)
+cli_case(import_bad_label EXIT 1 STDERR "bad_label\\.csv:2: field 1 \\(label\\): `77` is not a label"
+  ARGS import --from mediapipe2d ${import_in}/bad_label.csv ${import_out}/bad.capture.csv)
+cli_case(import_short_row EXIT 1 STDERR "short_row\\.csv:3: row has 3 fields, expected 43"
+  ARGS import --from mediapipe2d ${import_in}/short_row.csv ${import_out}/bad.capture.csv)
+cli_case(import_bad_number EXIT 1 STDERR "bad_number\\.csv:1: field 43 \\(y20\\): `-0\\.6x` is not a finite number"
+  ARGS import --from mediapipe2d ${import_in}/bad_number.csv ${import_out}/bad.capture.csv)
+cli_case(import_wrong_format_header EXIT 1 STDERR "two_rows\\.csv:1: header field 1 is `1`, expected `label`"
+  ARGS import --from mediapipe-asl ${import_in}/two_rows.csv ${import_out}/bad.capture.csv)
+cli_case(import_two_rows EXIT 0 STDOUT "import: 2 rows \\(fist 1, pointing 1\\)"
+  FILES ${import_out}/two.capture.csv
+  ARGS import --from mediapipe2d ${import_in}/two_rows.csv ${import_out}/two.capture.csv)
+
+set(hands_dir ${HANDLOCO_SHARED_DIR}/data/hands)
+# Counts per class, counted independently of the importer (awk; see tests/core/test_import_mediapipe.cpp).
+cli_case(import_real_kazuhito EXIT 0 STDOUT "import: 4450 rows \\(fist 1572, pointing 1356, unknown 1522\\)"
+  ARGS import --from mediapipe2d ${hands_dir}/mediapipe_kazuhito00/keypoint.csv ${import_out}/kazuhito.capture.csv)
+cli_case(import_real_asl EXIT 0
+  STDOUT "import: 10508 rows \\(excluded 2028, fist 2015, pointing 807, unknown 5658\\)"
+  ARGS import --from mediapipe-asl ${hands_dir}/mediapipe_asl_graudt/asl_landmarks_all.csv ${import_out}/asl.capture.csv)
+cli_case(import_real_handpose EXIT 0 STDOUT "import: 14 rows \\(fist 2, pointing 2, unknown 10\\)"
+  ARGS import --from handpose ${hands_dir}/quest_handywork ${import_out}/handpose.capture.csv)
+cli_case(import_real_webxr_csv EXIT 0 STDOUT "import: 14 rows \\(fist 2, pointing 2, unknown 10\\)"
+  ARGS import --from webxr-csv ${hands_dir}/quest_handywork/handywork_poses_joints.csv ${import_out}/webxr.capture.csv)
+foreach(name kazuhito asl handpose webxr_csv)
+  if(NOT EXISTS ${hands_dir})
+    set_tests_properties(cli.import_real_${name} PROPERTIES DISABLED TRUE)
+  endif()
+endforeach()
+
+# ---- train / eval (fixtures: noisy stick hands from make_cli_fixtures)
+set(trained ${out}/train)
+cli_case(train_help EXIT 0
+  STDOUT "--data.*--out.*--feature-set.*--hidden.*--epochs.*--batch.*--lr.*--beta1.*--beta2.*--patience.*--val-fraction.*--seed.*--init.*--history"
+  ARGS train --help)
+cli_case(eval_help EXIT 0 STDOUT "--model.*--data.*--json.*--confusion-png" ARGS eval --help)
+cli_case(train_runs EXIT 0
+  STDOUT "180 frames \\(fist 60, pointing 60, unknown 60\\); skipped: 4 excluded, 3 unlabelled, 2 unusable \\(hand inactive 2\\).*epoch +1/40  train loss [0-9.]+ acc .* val loss .*train: kept epoch [0-9]+ of [0-9]+"
+  FILES ${trained}/model.json ${trained}/model.history/history.csv ${trained}/model.history/history.png
+    ${trained}/model.history/validation-confusion.png
+  ARGS train --data ${fixtures}/train.capture.csv --out ${trained}/model.json --epochs 40 --seed 3)
+# The same command again: the model file must be byte-identical.
+cli_case(train_again EXIT 0 FILES ${out}/train_again/history/history.csv
+  ARGS train --data ${fixtures}/train.capture.csv --out ${out}/train_again/model.json --epochs 40 --seed 3
+    --history ${out}/train_again/history)
+set_tests_properties(cli.train_runs cli.train_again PROPERTIES FIXTURES_SETUP cli_trained)
+add_test(NAME cli.train_is_deterministic
+  COMMAND ${CMAKE_COMMAND} -E compare_files ${trained}/model.json ${out}/train_again/model.json)
+set_tests_properties(cli.train_is_deterministic PROPERTIES FIXTURES_REQUIRED cli_trained)
+cli_case(train_fine_tunes EXIT 0 STDOUT "fine-tuning .*model\\.json.*kept epoch"
+  FILES ${out}/tuned/model.json
+  ARGS train --data ${fixtures}/heldout.capture.csv --init ${fixtures}/model.json --out ${out}/tuned/model.json --epochs 3)
+cli_case(train_init_other_layers EXIT 1 STDERR "model\\.json: the model's hidden layers are 2"
+  ARGS train --data ${fixtures}/train.capture.csv --init ${fixtures}/model.json --hidden 128,64 --out ${out}/x/model.json)
+cli_case(train_init_other_classes EXIT 1 STDERR "model\\.json: the model's classes are fist,pointing,unknown"
+  ARGS train --data ${fixtures}/train.capture.csv --init ${fixtures}/model.json --classes fist,other --out ${out}/x/model.json)
+cli_case(train_init_other_feature_set EXIT 1 STDERR "model\\.json: the model's feature set is 'paper168'"
+  ARGS train --data ${fixtures}/train.capture.csv --init ${fixtures}/model.json --feature-set position --out ${out}/x/model.json)
+cli_case(train_bad_fraction EXIT 2 STDERR "validation fraction"
+  ARGS train --data ${fixtures}/train.capture.csv --out ${out}/x/model.json --val-fraction 1.5)
+cli_case(train_bad_epochs EXIT 2 STDERR "--epochs"
+  ARGS train --data ${fixtures}/train.capture.csv --out ${out}/x/model.json --epochs many)
+cli_case(train_unknown_feature_set EXIT 2 STDERR "--feature-set 'hands'"
+  ARGS train --data ${fixtures}/train.capture.csv --out ${out}/x/model.json --feature-set hands)
+cli_case(train_missing_data EXIT 2 STDERR "--data" ARGS train --out ${out}/x/model.json)
+cli_case(train_positions_only EXIT 1 STDERR "positions_only\\.capture\\.csv: .*needs orientations"
+  ARGS train --data ${fixtures}/positions_only.capture.csv --out ${out}/x/model.json)
+cli_case(train_unknown_label EXIT 1 STDERR "unknown_label\\.capture\\.csv:[0-9]+: label 'wave'"
+  ARGS train --data ${fixtures}/unknown_label.capture.csv --out ${out}/x/model.json)
+
+# eval --json: exactly one JSON object on stdout (nlohmann sorts its keys). Keep brackets in
+# these patterns balanced: CMake does not split a list inside unbalanced [ ].
+cli_case(eval_json EXIT 0
+  STDOUT "^\\{\"accuracy\":[0-9.e-]+,\"classes\":\\[\"fist\",\"pointing\",\"unknown\"\\],\"confusion\":\\[\\[[0-9,]+\\],\\[[0-9,]+\\],\\[[0-9,]+\\]\\],\"excluded\":0,.*\"frames\":90,.*\"per_class\":\\{\"fist\":\\{\"f1\":[0-9.e-]+,\"precision\":[0-9.e-]+,\"recall\":[0-9.e-]+,\"support\":30\\}.*\\} *$"
+  ARGS eval --model ${fixtures}/model.json --data ${fixtures}/heldout.capture.csv --json)
+cli_case(eval_trained EXIT 0
+  STDOUT "180 frames .*4 excluded.*precision +recall +f1 +support.*macro avg.*weighted avg.*accuracy.*rows: true class, columns: predicted"
+  FILES ${out}/eval/confusion.png
+  ARGS eval --model ${trained}/model.json --data ${fixtures}/train.capture.csv --confusion-png ${out}/eval/confusion.png)
+set_tests_properties(cli.eval_trained PROPERTIES FIXTURES_REQUIRED "cli_fixtures;cli_trained")
+cli_case(eval_positions_only EXIT 1 STDERR "positions_only\\.capture\\.csv: .*needs orientations"
+  ARGS eval --model ${fixtures}/model.json --data ${fixtures}/positions_only.capture.csv)
+cli_case(eval_unknown_label EXIT 1 STDERR "unknown_label\\.capture\\.csv:[0-9]+: label 'wave'"
+  ARGS eval --model ${fixtures}/model.json --data ${fixtures}/unknown_label.capture.csv)
+cli_case(eval_missing_model EXIT 1 STDERR "no_such_model\\.json"
+  ARGS eval --model ${fixtures}/no_such_model.json --data ${fixtures}/heldout.capture.csv)
+cli_case(eval_missing_data EXIT 1 STDERR "no_such\\.capture\\.csv"
+  ARGS eval --model ${fixtures}/model.json --data ${fixtures}/no_such.capture.csv)
+
+# Stable gestures and comfort (issue 4): handloco config, replay --config / --hand either / stage flags.
+add_executable(make_comfort_fixtures make_comfort_fixtures.cpp)
+target_link_libraries(make_comfort_fixtures PRIVATE handloco::core)
+target_include_directories(make_comfort_fixtures PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+handloco_warnings(make_comfort_fixtures)
+set(comfort ${fixtures}/comfort)
+add_test(NAME cli.make_comfort_fixtures COMMAND make_comfort_fixtures ${comfort})
+set_tests_properties(cli.make_comfort_fixtures PROPERTIES FIXTURES_SETUP cli_fixtures)
+cli_case(config_help EXIT 0 STDOUT "--print-defaults.*--check" ARGS config --help)
+cli_case(config_needs_a_flag EXIT 2 STDERR "--print-defaults or --check" ARGS config)
+cli_case(config_print_defaults EXIT 0 STDOUT "handloco-config/1.*gesture_filter.*smoothing.*locomotion.*comfort.*vignette"
+  ARGS config --print-defaults)
+cli_case(config_check_ok EXIT 0 STDOUT "\"max_linear_speed_mps\": 0\\.5" ARGS config --check ${comfort}/slow.json)
+cli_case(config_check_unknown_key EXIT 1 STDERR "bad_key\\.json:3: comfort\\.max_speed: unknown key"
+  ARGS config --check ${comfort}/bad_key.json)
+cli_case(config_check_out_of_range EXIT 1 STDERR "out_of_range\\.json:3: gesture_filter\\.dwell_ms: must be >= 0"
+  ARGS config --check ${comfort}/out_of_range.json)
+cli_case(config_check_missing EXIT 1 STDERR "no_such\\.json: config file not found" ARGS config --check ${comfort}/no_such.json)
+cli_case(replay_help_stages EXIT 0 STDOUT "--config.*--hand.*either.*--rotation-axes.*--no-filter.*--no-smoothing.*--no-comfort"
+  ARGS replay --help)
+cli_case(replay_with_config EXIT 0 STDOUT "frames of the right hand" FILES ${out}/config/summary.json
+  ARGS replay --capture ${fixtures}/session.capture.csv --model ${fixtures}/model.json --out ${out}/config
+  --config ${comfort}/slow.json)
+cli_case(replay_bad_config EXIT 1 STDERR "bad_key\\.json:3: comfort\\.max_speed" ARGS replay
+  --capture ${fixtures}/session.capture.csv --model ${fixtures}/model.json --out ${out}/bad_config
+  --config ${comfort}/bad_key.json)
+cli_case(replay_either EXIT 0 STDOUT "144 frames of either hand" FILES ${out}/either/summary.json
+  ARGS replay --capture ${comfort}/two_hands.capture.csv --model ${fixtures}/model.json --out ${out}/either --hand either)
+cli_case(replay_bad_hand_choice EXIT 2 STDERR "--hand" ARGS replay --capture ${comfort}/two_hands.capture.csv
+  --model ${fixtures}/model.json --out ${out}/x --hand both)
+cli_case(replay_sequences EXIT 0 STDOUT "frames of the right hand" FILES ${out}/sequences/summary.json
+  ARGS replay --capture ${comfort}/sequences.capture.csv --model ${fixtures}/model.json --out ${out}/sequences
+  --config ${comfort}/hand_built.json)
+cli_case(replay_sequences_bare EXIT 0 STDOUT "frames of the right hand" FILES ${out}/sequences_bare/summary.json
+  ARGS replay --capture ${comfort}/sequences.capture.csv --model ${fixtures}/model.json --out ${out}/sequences_bare
+  --no-filter --no-smoothing --no-comfort)
+cli_case(replay_yaw_world EXIT 0 STDOUT "frames of the right hand" FILES ${out}/yaw/summary.json
+  ARGS replay --capture ${comfort}/dropout.capture.csv --model ${fixtures}/model.json --out ${out}/yaw
+  --rotation-axes yaw --direction world)
+# A positions-only source trains and evaluates under a feature set that needs no orientations.
+cli_case(train_position_set_on_positions_only EXIT 0 STDOUT "feature set position.*kept epoch"
+  FILES ${out}/position/model.json
+  ARGS train --data ${fixtures}/positions_only.capture.csv --feature-set position --out ${out}/position/model.json --epochs 5)
+cli_case(eval_position_model EXIT 0 STDOUT "feature set position.*accuracy"
+  ARGS eval --model ${out}/position/model.json --data ${fixtures}/positions_only.capture.csv)
+set_tests_properties(cli.train_position_set_on_positions_only PROPERTIES FIXTURES_SETUP cli_position_model)
+set_tests_properties(cli.eval_position_model PROPERTIES FIXTURES_REQUIRED "cli_fixtures;cli_position_model")
+cli_case(tune_filter_help EXIT 0 STDOUT "--capture.*--model.*--config.*--hand.*--out" ARGS tune-filter --help)
+cli_case(tune_filter_runs EXIT 0 STDOUT "raw argmax:.*configured:.*settings meet the targets.*best:" FILES ${out}/trials.csv
+  ARGS tune-filter --capture ${comfort}/sequences.capture.csv --model ${fixtures}/model.json --out ${out}/trials.csv)
+cli_case(tune_filter_no_frames EXIT 1 STDERR "no frames of the left hand"
+  ARGS tune-filter --capture ${comfort}/sequences.capture.csv --model ${fixtures}/model.json --hand left)

@@ -1,10 +1,12 @@
 // Writes the CLI tests' inputs: the hand-built model and a short scripted capture.
 //   make_cli_fixtures DIR  ->  DIR/model.json, DIR/session.capture.csv, DIR/bad_quaternion.capture.csv
+//   and, for train / eval, DIR/train.capture.csv, heldout, positions_only, unknown_label (below)
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 
+#include "core/noisy_stick_hands.hpp"
 #include "core/test_hands.hpp"
 #include "handloco/capture_writer.hpp"
 #include "handloco/model_file.hpp"
@@ -47,6 +49,40 @@ int main(int argc, char** argv) {
       line.replace(pos, end - pos, "1.5");
     }
     bad << line << '\n';
+  }
+
+  // train / eval: labelled noisy stick hands with the rows training must skip.
+  //   train.capture.csv           60 per class + 4 excluded, 3 unlabelled, 2 inactive labelled
+  //   heldout.capture.csv         30 per class, another seed
+  //   positions_only.capture.csv  the held-out rows without orientations (flags 2 | 8)
+  //   unknown_label.capture.csv   a row labelled "wave" (data row 5)
+  {
+    std::vector<CaptureRow> train = test::noisy_stick_rows(60, 11);
+    for (int i = 0; i < 9; ++i) {
+      CaptureRow extra = train[static_cast<std::size_t>(i)];
+      extra.label = i < 4 ? "excluded" : i < 7 ? "" : "fist";
+      if (i >= 7) {
+        extra.frame.active = false;
+        for (JointPose& joint : extra.frame.joints) joint.flags = 0;
+      }
+      train.push_back(extra);
+    }
+    for (std::size_t i = 0; i < train.size(); ++i) train[i].frame.t_ns = static_cast<std::int64_t>(i) * 10'000'000LL;
+    CaptureMetadata training_metadata;
+    training_metadata.source = "make_cli_fixtures (noisy stick hands)";
+    training_metadata.space = "stage";
+    write_capture(dir / "train.capture.csv", training_metadata, train);
+
+    std::vector<CaptureRow> heldout = test::noisy_stick_rows(30, 12);
+    write_capture(dir / "heldout.capture.csv", training_metadata, heldout);
+    for (CaptureRow& row : heldout) {
+      for (JointPose& joint : row.frame.joints) joint.flags = location_flags::kPositionValid | location_flags::kPositionTracked;
+    }
+    write_capture(dir / "positions_only.capture.csv", training_metadata, heldout);
+
+    std::vector<CaptureRow> unknown_label = test::noisy_stick_rows(3, 13);
+    unknown_label[4].label = "wave";
+    write_capture(dir / "unknown_label.capture.csv", training_metadata, unknown_label);
   }
   return 0;
 }

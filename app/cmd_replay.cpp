@@ -9,8 +9,10 @@
 
 #include "command.hpp"
 #include "handloco/config.hpp"
+#include "handloco/input_error.hpp"
 #include "handloco/model_file.hpp"
 #include "handloco/replay.hpp"
+#include "handloco/trajectory_plot.hpp"
 
 namespace handloco::app {
 namespace {
@@ -26,6 +28,7 @@ struct ReplayFlags {
   bool no_filter = false;
   bool no_smoothing = false;
   bool no_comfort = false;
+  bool plot = false;
 };
 
 }  // namespace
@@ -73,6 +76,9 @@ void add_replay_command(CLI::App& app, Action& action) {
                 "skip the gesture filter: the per-frame argmax decides the mode (the reference design)");
   cmd->add_flag("--no-smoothing", flags->no_smoothing, "skip the One Euro filter on the wrist");
   cmd->add_flag("--no-comfort", flags->no_comfort, "skip the speed/acceleration caps and the vignette");
+  cmd->add_flag("--plot", flags->plot,
+                "also draw DIR/trajectory.png: the viewpoint's path from above, its position and turn over time, "
+                "and the mode over time");
 
   cmd->callback([&action, flags] {
     action = [flags] {
@@ -95,6 +101,14 @@ void add_replay_command(CLI::App& app, Action& action) {
                 << (hand == "either" ? "either hand" : "the " + hand + " hand") << " -> "
                 << (o.out_dir / "trajectory.csv").string()
                 << ", " << (o.out_dir / "summary.json").string() << '\n';
+      if (flags->plot) {
+        const auto samples = read_trajectory(o.out_dir / "trajectory.csv");
+        if (samples.size() < 2) {
+          throw InputError(o.capture.string(), 0, "--plot needs at least two frames of the locomotion hand");
+        }
+        write_png(render_trajectory_plot(samples, o.capture.filename().string()), o.out_dir / "trajectory.png");
+        std::cout << "replay: plot -> " << (o.out_dir / "trajectory.png").string() << '\n';
+      }
       return kExitOk;
     };
   });

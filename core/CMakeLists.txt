@@ -57,6 +57,7 @@ add_library(handloco_core
   # reports: PNG images and plots (stb, private)
   src/png.cpp
   src/plot.cpp
+  src/trajectory_plot.cpp
 )
 add_library(handloco::core ALIAS handloco_core)
 set_target_properties(handloco_core PROPERTIES EXPORT_NAME core OUTPUT_NAME handloco_core

@@ -214,3 +214,32 @@ cli_case(tune_filter_runs EXIT 0 STDOUT "raw argmax:.*configured:.*settings meet
   ARGS tune-filter --capture ${comfort}/sequences.capture.csv --model ${fixtures}/model.json --out ${out}/trials.csv)
 cli_case(tune_filter_no_frames EXIT 1 STDERR "no frames of the left hand"
   ARGS tune-filter --capture ${comfort}/sequences.capture.csv --model ${fixtures}/model.json --hand left)
+
+# handloco synth: frames, sequences with events, and its errors.
+cli_case(synth_help EXIT 0 STDOUT "--frames.*--sequence.*--demo.*hard negative" ARGS synth --help)
+cli_case(synth_frames EXIT 0 STDOUT "synth: 400 rows \\(excluded [0-9]+, fist [0-9]+, pointing [0-9]+, unknown [0-9]+\\)"
+  FILES ${out}/synth-frames.capture.csv ARGS synth --frames 200 --seed 3 --out ${out}/synth-frames.capture.csv)
+cli_case(synth_sequence_events EXIT 0 STDOUT "synth: .*rows"
+  FILES ${out}/synth-seq.capture.csv ${out}/synth-seq.events.csv
+  ARGS synth --sequence 5 --seed 4 --rate 72 --events ${out}/synth-seq.events.csv --out ${out}/synth-seq.capture.csv)
+cli_case(synth_needs_one_kind EXIT 2 STDERR "--frames|--sequence|--demo" ARGS synth --out ${out}/synth-none.csv)
+cli_case(synth_two_kinds EXIT 2 STDERR "excludes" ARGS synth --frames 10 --demo --out ${out}/synth-two.csv)
+cli_case(synth_unknown_family EXIT 2 STDERR "juggling" ARGS synth --frames 10 --families juggling --out ${out}/synth-f.csv)
+cli_case(synth_bad_rate EXIT 2 STDERR "--rate" ARGS synth --frames 10 --rate -5 --out ${out}/synth-r.csv)
+
+# replay --plot, on the fixture session and on the bundled demo with the shipped model (the demo's job).
+cli_case(replay_plot EXIT 0 STDOUT "plot -> .*trajectory\\.png" FILES ${out}/plot/trajectory.png
+  ARGS replay --capture ${fixtures}/session.capture.csv --model ${fixtures}/model.json --out ${out}/plot --plot)
+set(assets ${PROJECT_SOURCE_DIR}/assets)
+cli_case(demo_with_shipped_model EXIT 0
+  STDOUT "1350 frames of the right hand.*plot -> .*trajectory\\.png"
+  FILES ${out}/demo/trajectory.csv ${out}/demo/summary.json ${out}/demo/trajectory.png
+  ARGS replay --capture ${assets}/captures/demo.capture.csv --events ${assets}/captures/demo.events.csv
+       --model ${assets}/models/gesture-pose.json --out ${out}/demo --plot)
+# The shipped models on data they never saw: a held-out synthetic set (another seed than scripts/train-models uses).
+cli_case(synth_heldout EXIT 0 FILES ${out}/heldout.capture.csv ARGS synth --frames 1500 --seed 7777 --out ${out}/heldout.capture.csv)
+foreach(model pose position)
+  cli_case(shipped_${model}_model_on_heldout EXIT 0 STDOUT "accuracy +(1\\.0000|0\\.99[5-9][0-9])"
+    ARGS eval --model ${assets}/models/gesture-${model}.json --data ${out}/heldout.capture.csv)
+  set_tests_properties(cli.shipped_${model}_model_on_heldout PROPERTIES DEPENDS cli.synth_heldout)
+endforeach()

@@ -29,5 +29,7 @@ void add_import_command(CLI::App& app, Action& action);
 void add_synth_command(CLI::App& app, Action& action);
 // Adds `cloud` (point-cloud info / convert, the warehouse scene); built only with HANDLOCO_WITH_RENDER.
 void add_cloud_command(CLI::App& app, Action& action);
+// Adds `render` (one frame of a cloud to a PNG, headless Vulkan); built only with HANDLOCO_WITH_RENDER.
+void add_render_command(CLI::App& app, Action& action);
 
 }  // namespace handloco::app

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   add_synth_command(app, action);
 #ifdef HANDLOCO_HAS_RENDER
   add_cloud_command(app, action);
+  add_render_command(app, action);
 #endif
 
   try {

@@ -39,6 +39,12 @@ add_library(handloco::pcl_reference ALIAS handloco_pcl_reference)
 target_link_libraries(handloco_pcl_reference PUBLIC handloco::render PRIVATE pcl_common pcl_io)
 handloco_warnings(handloco_pcl_reference)
 
+# The Vulkan renderer: its own library, handloco_vulkan (render/vulkan/CMakeLists.txt).
+add_subdirectory(vulkan)
 
 # The loading benchmark lives in bench/cloud but needs these targets.
 add_subdirectory(${PROJECT_SOURCE_DIR}/bench/cloud ${PROJECT_BINARY_DIR}/bench/cloud)
+# The Vulkan rendering benchmark (bench/render), with the other benchmarks only.
+if(HANDLOCO_BUILD_BENCH)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/bench/render ${PROJECT_BINARY_DIR}/bench/render)
+endif()

@@ -59,3 +59,46 @@ foreach(case IN ITEMS openxr pcl)
     COMMAND ${CMAKE_COMMAND} -DROOT=${planted}/${case} -P ${include_check})
   set_tests_properties(structure.render_include_check_catches_${case} PROPERTIES WILL_FAIL TRUE)
 endforeach()
+
+# The Vulkan renderer (render/vulkan): CPU-side math without a GPU, then lavapipe with the
+# validation layer on (any message fails; no lavapipe or layer: the tests skip).
+function(handloco_vk_test name)
+  handloco_test(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE handloco::vulkan)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_include_directories(${name} SYSTEM PRIVATE ${HANDLOCO_STB_INCLUDE_DIR})
+endfunction()
+handloco_vk_test(test_vk_camera test_vk_camera.cpp)
+handloco_vk_test(test_vk_geometry test_vk_geometry.cpp vk_test_support.cpp)
+handloco_vk_test(test_vk_golden test_vk_golden.cpp vk_test_support.cpp)
+
+# `handloco render` as a user meets it, on lavapipe when it is installed.
+set(lavapipe /usr/share/vulkan/icd.d/lvp_icd.x86_64.json)
+function(render_cli_case name)
+  cmake_parse_arguments(C "" "EXIT;STDOUT;STDERR" "FILES;ARGS" ${ARGN})
+  string(REPLACE ";" "|" joined_args "${C_ARGS}")
+  string(REPLACE ";" "|" joined_files "${C_FILES}")
+  add_test(NAME cli.render_${name} COMMAND ${CMAKE_COMMAND}
+    -DPROGRAM=$<TARGET_FILE:handloco> "-DARGS=${joined_args}" -DEXPECT_EXIT=${C_EXIT}
+    "-DEXPECT_STDOUT=${C_STDOUT}" "-DEXPECT_STDERR=${C_STDERR}" "-DEXPECT_FILES=${joined_files}"
+    -P ${expect})
+  if(EXISTS ${lavapipe})
+    set_tests_properties(cli.render_${name} PROPERTIES ENVIRONMENT VK_ICD_FILENAMES=${lavapipe})
+  endif()
+endfunction()
+set(view 0,1.6,-3,0,0,0,1)
+render_cli_case(help EXIT 0 STDOUT "--cloud.*--view.*--out.*--size.*--path.*--edl.*--stereo" ARGS render --help)
+render_cli_case(compute EXIT 0 STDOUT "render: [0-9]+ points on .*path compute, 64x48, batches drawn [0-9]+/[0-9]+" FILES ${out}/render.png
+  ARGS render --cloud ${scene} --voxel 0.1 --view ${view} --size 64x48 --out ${out}/render.png)
+render_cli_case(points_stereo_edl EXIT 0 STDOUT "path points, 64x48 x2 \\(stereo" FILES ${out}/render_stereo.png
+  ARGS render --cloud ${scene} --voxel 0.1 --view ${view} --size 64x48 --path points --stereo --edl --vignette 0.5
+  --out ${out}/render_stereo.png)
+render_cli_case(view_six_numbers EXIT 2 STDERR "--view.*7 comma-separated numbers" ARGS render --cloud ${scene} --view 0,1,2,0,0,0 --out ${out}/x.png)
+render_cli_case(view_not_a_number EXIT 2 STDERR "--view.*'abc' is not a finite number"
+  ARGS render --cloud ${scene} --view 0,1,abc,0,0,0,1 --out ${out}/x.png)
+render_cli_case(view_zero_quaternion EXIT 2 STDERR "--view.*quaternion.*is zero" ARGS render --cloud ${scene} --view 0,1,2,0,0,0,0 --out ${out}/x.png)
+render_cli_case(missing_cloud EXIT 1 STDERR "no_such\\.ply: file does not exist" ARGS render --cloud ${out}/no_such.ply --view ${view} --out ${out}/x.png)
+render_cli_case(bad_size EXIT 2 STDERR "--size.*WxH" ARGS render --cloud ${scene} --view ${view} --size 64by48 --out ${out}/x.png)
+render_cli_case(tiny_size EXIT 2 STDERR "--size.*16\\.\\.8192" ARGS render --cloud ${scene} --view ${view} --size 8x8 --out ${out}/x.png)
+render_cli_case(bad_path EXIT 2 STDERR "--path" ARGS render --cloud ${scene} --view ${view} --path raytrace --out ${out}/x.png)
+render_cli_case(no_view EXIT 2 STDERR "--view is required" ARGS render --cloud ${scene} --out ${out}/x.png)

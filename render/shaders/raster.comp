@@ -1,0 +1,61 @@
+#version 460
+// Compute rasterizer after Schuetz, Kerbl and Wimmer 2021 ("Rendering Point Clouds with Compute
+// Shaders and Vertex Order Optimization"): each point is projected here and merged into a 64-bit
+// per-pixel word with atomicMin(depth << 32 | colour). Positive float depths order like their bit
+// patterns, so the nearest point wins without a depth buffer or fixed-function rasterizer.
+// One workgroup takes one visible batch (the CPU culled the rest); each point is read once and
+// projected into every layer (stereo).
+#extension GL_EXT_shader_atomic_int64 : require
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
+#include "frame.glsl"
+
+layout(local_size_x = 256) in;
+
+struct Vertex {
+  float x, y, z;
+  uint rgba;  // RGBA8, r in the low byte
+};
+layout(set = 0, binding = 1, std430) readonly buffer Vertices { Vertex vertices[]; };
+layout(set = 0, binding = 2, std430) readonly buffer Visible { uint visible_batches[]; };
+layout(set = 0, binding = 3, std430) buffer Target { uint64_t pixels[]; };
+
+layout(push_constant) uniform Push {
+  uint visible_count;
+  uint batch_size;
+} push;
+
+void main() {
+  const uint slot = gl_WorkGroupID.x + gl_WorkGroupID.y * gl_NumWorkGroups.x;
+  if (slot >= push.visible_count) return;
+  const uint first = visible_batches[slot] * push.batch_size;
+  const uint last = min(first + push.batch_size, frame.size.w);
+  const ivec2 extent = ivec2(frame.size.xy);
+  for (uint i = first + gl_LocalInvocationID.x; i < last; i += gl_WorkGroupSize.x) {
+    const Vertex v = vertices[i];
+    const vec4 world = vec4(v.x, v.y, v.z, 1.0);
+    for (uint layer = 0; layer < frame.size.z; ++layer) {
+      const vec4 eye = frame.views[layer].eye_from_world * world;
+      const vec4 clip = frame.views[layer].clip_from_eye * eye;
+      // The fixed-function path drops a point whose centre leaves the clip volume: do the same.
+      if (clip.w <= 0.0 || clip.z < 0.0 || clip.z > clip.w || any(greaterThan(abs(clip.xy), vec2(clip.w)))) continue;
+      const vec2 centre = (clip.xy / clip.w * 0.5 + 0.5) * vec2(extent);
+      const float depth = -eye.z;
+      const float half_size = 0.5 * point_diameter(depth);
+      // Pixels whose centre (x + 0.5) lies in [centre - half, centre + half): Vulkan's point square.
+      const ivec2 lo = max(ivec2(ceil(centre - half_size - 0.5)), ivec2(0));
+      const ivec2 hi = min(ivec2(ceil(centre + half_size - 0.5)), extent);
+      const uint64_t value = (uint64_t(floatBitsToUint(depth)) << 32) | uint64_t(v.rgba);
+      const uint base = layer * uint(extent.x * extent.y);
+      if (half_size <= 0.5) {
+        // The common case far from the eye, a one-pixel point: no loops (the paper's kernel).
+        if (lo.x < hi.x && lo.y < hi.y) atomicMin(pixels[base + uint(lo.y * extent.x + lo.x)], value);
+        continue;
+      }
+      for (int y = lo.y; y < hi.y; ++y) {
+        for (int x = lo.x; x < hi.x; ++x) {
+          atomicMin(pixels[base + uint(y * extent.x + x)], value);
+        }
+      }
+    }
+  }
+}

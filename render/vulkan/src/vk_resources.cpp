@@ -1,0 +1,115 @@
+// Buffers and images (vk_resources.hpp).
+
+#include "vk_resources.hpp"
+
+#include <cstring>
+
+namespace handloco::vulkan::detail {
+
+Buffer create_buffer(const VkContext& context, VkDeviceSize size, VkBufferUsageFlags usage, bool host_visible) {
+  Buffer out;
+  out.size = size;
+  VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  info.size = size;
+  info.usage = usage;
+  info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  vk_check(vkCreateBuffer(context.device, &info, nullptr, &out.buffer), "vkCreateBuffer");
+  VkMemoryRequirements needs;
+  vkGetBufferMemoryRequirements(context.device, out.buffer, &needs);
+  VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  alloc.allocationSize = needs.size;
+  try {
+    alloc.memoryTypeIndex = context.memory_type(
+        needs.memoryTypeBits, host_visible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
+                                           : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    vk_check(vkAllocateMemory(context.device, &alloc, nullptr, &out.memory), "vkAllocateMemory (buffer)");
+    vk_check(vkBindBufferMemory(context.device, out.buffer, out.memory, 0), "vkBindBufferMemory");
+    if (host_visible) vk_check(vkMapMemory(context.device, out.memory, 0, VK_WHOLE_SIZE, 0, &out.mapped), "vkMapMemory");
+  } catch (...) {
+    destroy(context, out);
+    throw;
+  }
+  return out;
+}
+
+void destroy(const VkContext& context, Buffer& buffer) {
+  if (buffer.buffer != VK_NULL_HANDLE) vkDestroyBuffer(context.device, buffer.buffer, nullptr);
+  if (buffer.memory != VK_NULL_HANDLE) vkFreeMemory(context.device, buffer.memory, nullptr);  // unmaps too
+  buffer = Buffer{};
+}
+
+void upload(const VkContext& context, const Buffer& target, const void* data, std::size_t bytes) {
+  if (bytes == 0) return;
+  Buffer staging = create_buffer(context, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
+  std::memcpy(staging.mapped, data, bytes);
+  try {
+    context.run_once([&](VkCommandBuffer cmd) {
+      const VkBufferCopy region{0, 0, bytes};
+      vkCmdCopyBuffer(cmd, staging.buffer, target.buffer, 1, &region);
+    });
+  } catch (...) {
+    destroy(context, staging);
+    throw;
+  }
+  destroy(context, staging);
+}
+
+Image create_image(const VkContext& context, VkFormat format, std::uint32_t width, std::uint32_t height,
+                   std::uint32_t layers, VkImageUsageFlags usage, VkImageAspectFlags aspect) {
+  Image out;
+  VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+  info.imageType = VK_IMAGE_TYPE_2D;
+  info.format = format;
+  info.extent = {width, height, 1};
+  info.mipLevels = 1;
+  info.arrayLayers = layers;
+  info.samples = VK_SAMPLE_COUNT_1_BIT;
+  info.tiling = VK_IMAGE_TILING_OPTIMAL;
+  info.usage = usage;
+  info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  vk_check(vkCreateImage(context.device, &info, nullptr, &out.image), "vkCreateImage");
+  try {
+    VkMemoryRequirements needs;
+    vkGetImageMemoryRequirements(context.device, out.image, &needs);
+    VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    alloc.allocationSize = needs.size;
+    alloc.memoryTypeIndex = context.memory_type(needs.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    vk_check(vkAllocateMemory(context.device, &alloc, nullptr, &out.memory), "vkAllocateMemory (image)");
+    vk_check(vkBindImageMemory(context.device, out.image, out.memory, 0), "vkBindImageMemory");
+
+    VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    view.image = out.image;
+    view.viewType = VK_IMAGE_VIEW_TYPE_2D_ARRAY;
+    view.format = format;
+    view.subresourceRange = {aspect, 0, 1, 0, layers};
+    vk_check(vkCreateImageView(context.device, &view, nullptr, &out.view), "vkCreateImageView");
+
+    context.run_once([&](VkCommandBuffer cmd) {
+      VkImageMemoryBarrier barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+      barrier.srcAccessMask = 0;
+      barrier.dstAccessMask = VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT;
+      barrier.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+      barrier.newLayout = VK_IMAGE_LAYOUT_GENERAL;
+      barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+      barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+      barrier.image = out.image;
+      barrier.subresourceRange = {aspect, 0, 1, 0, layers};
+      vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 0, nullptr, 0,
+                           nullptr, 1, &barrier);
+    });
+  } catch (...) {
+    destroy(context, out);
+    throw;
+  }
+  return out;
+}
+
+void destroy(const VkContext& context, Image& image) {
+  if (image.view != VK_NULL_HANDLE) vkDestroyImageView(context.device, image.view, nullptr);
+  if (image.image != VK_NULL_HANDLE) vkDestroyImage(context.device, image.image, nullptr);
+  if (image.memory != VK_NULL_HANDLE) vkFreeMemory(context.device, image.memory, nullptr);
+  image = Image{};
+}
+
+}  // namespace handloco::vulkan::detail

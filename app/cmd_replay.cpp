@@ -13,6 +13,9 @@
 #include "handloco/model_file.hpp"
 #include "handloco/replay.hpp"
 #include "handloco/trajectory_plot.hpp"
+#ifdef HANDLOCO_HAS_RENDER
+#include "replay_render.hpp"
+#endif
 
 namespace handloco::app {
 namespace {
@@ -29,6 +32,9 @@ struct ReplayFlags {
   bool no_smoothing = false;
   bool no_comfort = false;
   bool plot = false;
+#ifdef HANDLOCO_HAS_RENDER
+  ReplayRenderFlags render;
+#endif
 };
 
 }  // namespace
@@ -76,9 +82,16 @@ void add_replay_command(CLI::App& app, Action& action) {
                 "skip the gesture filter: the per-frame argmax decides the mode (the reference design)");
   cmd->add_flag("--no-smoothing", flags->no_smoothing, "skip the One Euro filter on the wrist");
   cmd->add_flag("--no-comfort", flags->no_comfort, "skip the speed/acceleration caps and the vignette");
+  cmd->add_flag("--salvage", options.salvage,
+                "a capture whose last line was cut short (an interrupted recording): replay its complete rows and "
+                "drop that line (default: an error); the summary counts it");
   cmd->add_flag("--plot", flags->plot,
                 "also draw DIR/trajectory.png: the viewpoint's path from above, its position and turn over time, "
                 "and the mode over time");
+
+#ifdef HANDLOCO_HAS_RENDER
+  add_replay_render_options(cmd, flags->render);
+#endif
 
   cmd->callback([&action, flags] {
     action = [flags] {
@@ -95,12 +108,23 @@ void add_replay_command(CLI::App& app, Action& action) {
       if (flags->no_comfort) o.pipeline.comfort.enabled = false;
 
       const GestureModel model = load_model(o.model);
+#ifdef HANDLOCO_HAS_RENDER
+      // Set up (ffmpeg, cloud, Vulkan) before the replay, so a missing piece fails fast.
+      std::optional<ReplayRender> render;
+      if (!flags->render.dir.empty()) {
+        render.emplace(flags->render);
+        o.on_step = render->hook();
+      }
+#endif
       const nlohmann::json summary = run_replay(model, o);
       const std::string hand = summary["hand"].get<std::string>();
       std::cout << "replay: " << summary["frames"].get<std::size_t>() << " frames of "
                 << (hand == "either" ? "either hand" : "the " + hand + " hand") << " -> "
                 << (o.out_dir / "trajectory.csv").string()
                 << ", " << (o.out_dir / "summary.json").string() << '\n';
+      if (o.salvage && summary["dropped_cut_short"].get<std::int64_t>() > 0) {
+        std::cout << "replay: --salvage dropped the cut-short last line of " << o.capture.string() << '\n';
+      }
       if (flags->plot) {
         const auto samples = read_trajectory(o.out_dir / "trajectory.csv");
         if (samples.size() < 2) {
@@ -109,6 +133,9 @@ void add_replay_command(CLI::App& app, Action& action) {
         write_png(render_trajectory_plot(samples, o.capture.filename().string()), o.out_dir / "trajectory.png");
         std::cout << "replay: plot -> " << (o.out_dir / "trajectory.png").string() << '\n';
       }
+#ifdef HANDLOCO_HAS_RENDER
+      if (render) render->finish();
+#endif
       return kExitOk;
     };
   });

@@ -2,9 +2,14 @@
 // on one synthetic cloud, measured in the same run, and their ratio.
 //   bench_render [--points N] [--size WxH] [--stereo] [--frames K] [--radius M]
 // The cloud: N uniformly random points filling a 40 x 10 x 40 m room around the viewer,
-// who looks down its length, so that culling keeps about a quarter of the batches: like
-// a warehouse map seen from inside. Time per frame: the GPU timestamps around the point
-// pass (clear + raster + resolve, or the render pass), median of K frames after a warm-up.
+// who looks down its length, so that culling keeps about 40 % of the batches: like a
+// warehouse map seen from inside. Time per frame, GPU timestamps, the same spans on both
+// paths (FrameStats): the point pass (compute: fill + raster into the 64-bit words;
+// POINT_LIST: the render pass with its clears), which the ratio compares, and the scene
+// (the point pass plus the post pass that makes the image from the words or the images).
+// The overlay, the readback copy and the host wait are outside both spans on both paths.
+// Median of K frames after a warm-up; the two paths' frames alternate, so a machine whose
+// load changes during the run slows both alike.
 
 #include <algorithm>
 #include <cstdio>
@@ -82,24 +87,34 @@ int main(int argc, char** argv) {
     desc.point_radius_m = args.radius;
     std::printf("device: %s, %zu points, %dx%d%s, point radius %.3f m, median of %d frames\n", renderer.device_name().c_str(),
                 args.points, args.width, args.height, args.stereo ? " x2 (stereo)" : "", args.radius, args.frames);
-    double ms[2] = {0.0, 0.0};
-    for (vulkan::RasterPath path : {vulkan::RasterPath::Compute, vulkan::RasterPath::Points}) {
-      desc.path = path;
-      vulkan::FrameStats stats = renderer.draw(desc);  // warm-up (first use of the pipelines)
-      std::vector<double> gpu, wall;
-      for (int f = 0; f < args.frames; ++f) {
-        stats = renderer.draw(desc);
-        gpu.push_back(stats.points_gpu_ms >= 0.0 ? stats.points_gpu_ms : stats.frame_ms);
-        wall.push_back(stats.frame_ms);
-      }
-      const double t = median(gpu);
-      ms[path == vulkan::RasterPath::Compute ? 0 : 1] = t;
-      std::printf("%-8s drew %s: %llu points in %u/%u batches, point pass %.2f ms (whole frame %.2f ms) -> %.1f M points/s\n",
-                  std::string(vulkan::path_name(path)).c_str(), std::string(vulkan::path_name(stats.path)).c_str(),
-                  static_cast<unsigned long long>(stats.points_submitted), stats.batches_drawn, stats.batches_total, t,
-                  median(wall), static_cast<double>(stats.points_submitted) / (t * 1e-3) / 1e6);
+    const vulkan::RasterPath paths[2] = {vulkan::RasterPath::Compute, vulkan::RasterPath::Points};
+    vulkan::FrameStats stats[2];
+    std::vector<double> gpu[2], scene[2], wall[2];
+    for (int i = 0; i < 2; ++i) {  // warm-up (first use of the pipelines)
+      desc.path = paths[i];
+      stats[i] = renderer.draw(desc);
     }
-    std::printf("compute / POINT_LIST speed ratio: %.2fx\n", ms[1] / ms[0]);
+    for (int f = 0; f < args.frames; ++f) {
+      for (int i = 0; i < 2; ++i) {
+        desc.path = paths[i];
+        stats[i] = renderer.draw(desc);
+        gpu[i].push_back(stats[i].points_gpu_ms >= 0.0 ? stats[i].points_gpu_ms : stats[i].frame_ms);
+        scene[i].push_back(stats[i].scene_gpu_ms);
+        wall[i].push_back(stats[i].frame_ms);
+      }
+    }
+    double ms[2] = {0.0, 0.0};
+    for (int i = 0; i < 2; ++i) {
+      const vulkan::RasterPath path = paths[i];
+      const double t = median(gpu[i]);
+      ms[i] = t;
+      std::printf("%-8s drew %s: %llu points in %u/%u batches, point pass %.2f ms (scene %.2f ms, whole frame %.2f ms) -> %.1f M points/s\n",
+                  std::string(vulkan::path_name(path)).c_str(), std::string(vulkan::path_name(stats[i].path)).c_str(),
+                  static_cast<unsigned long long>(stats[i].points_submitted), stats[i].batches_drawn, stats[i].batches_total, t,
+                  median(scene[i]), median(wall[i]), static_cast<double>(stats[i].points_submitted) / (t * 1e-3) / 1e6);
+    }
+    std::printf("compute / POINT_LIST speed ratio (point pass): %.2fx; scene: %.2fx\n", ms[1] / ms[0],
+                median(scene[1]) / median(scene[0]));
   } catch (const std::exception& error) {
     std::fprintf(stderr, "bench_render: %s\n", error.what());
     return 1;

@@ -66,6 +66,7 @@ Hand label_hand(const StepRows& s, const StepResult& step) {
 
 nlohmann::json run_replay(const GestureModel& model, const ReplayOptions& options) {
   CaptureReader reader(options.capture);
+  reader.set_salvage(options.salvage);
   PipelineParams params = options.pipeline;
   params.hand = options.hand;
   Pipeline pipeline(model, options.model.string(), params, options.initial_view);
@@ -107,6 +108,10 @@ nlohmann::json run_replay(const GestureModel& model, const ReplayOptions& option
     const Hand labelled = only ? *only : label_hand(pending, step);
     const std::string label = pending.has(labelled) ? pending.row(labelled).label : std::string();
     trajectory.write(pending.t_ns, step.hand, step);
+    if (options.on_step) {
+      const HandFrame* frame = pending.has(step.hand) ? &pending.row(step.hand).frame : nullptr;
+      options.on_step(ReplayStep{pending.t_ns, frame, head, step});
+    }
     if (label == kExcludedLabel) metrics.add_excluded();
     // Accuracy scores the reported hand's classification against its own label.
     metrics.add(pending.t_ns, step, labels[static_cast<std::size_t>(step.hand)], kind_of(label));
@@ -130,6 +135,7 @@ nlohmann::json run_replay(const GestureModel& model, const ReplayOptions& option
   summary["feature_set"] = model.feature_set;
   summary["hand"] = std::string(hand_choice_name(options.hand));
   if (!options.events.empty()) summary["events"] = options.events.string();
+  if (options.salvage) summary["dropped_cut_short"] = reader.dropped_rows();
   summary["stages"] = {{"gesture_filter", params.filter.enabled},
                        {"smoothing", params.smoothing.enabled},
                        {"comfort", params.comfort.enabled}};

@@ -1,5 +1,5 @@
 #version 460
-// Writes the colour and the eye depth (what the compute path's resolve writes), depth-tested.
+// Writes the colour and the eye depth (what post.comp reads), depth-tested.
 layout(location = 0) in vec4 v_colour;
 layout(location = 1) in float v_depth;
 layout(location = 0) out vec4 scene_colour;

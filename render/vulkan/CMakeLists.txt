@@ -14,7 +14,7 @@ set(shader_dir ${CMAKE_CURRENT_SOURCE_DIR}/../shaders)
 set(shader_out ${CMAKE_CURRENT_BINARY_DIR}/shaders)
 file(MAKE_DIRECTORY ${shader_out})
 set(shader_incs)
-foreach(shader IN ITEMS raster.comp resolve.comp post.comp points.vert points.frag hand.vert hand.frag
+foreach(shader IN ITEMS raster.comp post.comp post_words.comp points.vert points.frag hand.vert hand.frag
                         vignette.vert vignette.frag)
   set(inc ${shader_out}/${shader}.inc)
   # -mfmt=c: a C initializer list of SPIR-V words; -MD: Ninja learns the #includes.
@@ -33,6 +33,7 @@ add_library(handloco_vulkan
   src/camera.cpp
   src/batches.cpp
   src/hand_overlay.cpp
+  src/replay_frames.cpp
   src/vk_context.cpp
   src/vk_resources.cpp
   src/vk_pipelines.cpp

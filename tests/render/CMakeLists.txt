@@ -14,6 +14,10 @@ handloco_render_test(test_pcl_agreement test_pcl_agreement.cpp)
 handloco_render_test(test_voxel_downsample test_voxel_downsample.cpp)
 handloco_render_test(test_warehouse_scene test_warehouse_scene.cpp)
 handloco_render_test(test_cloud_corruption test_cloud_corruption.cpp)
+# The PLY/PCD fuzz seeds and saved crashes (tests/fuzz), replayed without libFuzzer.
+handloco_render_test(test_fuzz_regressions_cloud ../fuzz/test_fuzz_regressions.cpp ../fuzz/fuzz_cloud_entries.cpp ../fuzz/fuzz_scratch_file.cpp)
+target_include_directories(test_fuzz_regressions_cloud PRIVATE ${PROJECT_SOURCE_DIR}/tests/fuzz)
+target_compile_definitions(test_fuzz_regressions_cloud PRIVATE HANDLOCO_FUZZ_CLOUD=1)
 
 # `handloco cloud` as a user meets it (ExpectRun.cmake: exit code, output patterns, files).
 set(expect ${PROJECT_SOURCE_DIR}/tests/cli/ExpectRun.cmake)
@@ -71,6 +75,7 @@ endfunction()
 handloco_vk_test(test_vk_camera test_vk_camera.cpp)
 handloco_vk_test(test_vk_geometry test_vk_geometry.cpp vk_test_support.cpp)
 handloco_vk_test(test_vk_golden test_vk_golden.cpp vk_test_support.cpp)
+handloco_vk_test(test_vk_replay_frames test_vk_replay_frames.cpp vk_test_support.cpp)
 
 # `handloco render` as a user meets it, on lavapipe when it is installed.
 set(lavapipe /usr/share/vulkan/icd.d/lvp_icd.x86_64.json)
@@ -102,3 +107,43 @@ render_cli_case(bad_size EXIT 2 STDERR "--size.*WxH" ARGS render --cloud ${scene
 render_cli_case(tiny_size EXIT 2 STDERR "--size.*16\\.\\.8192" ARGS render --cloud ${scene} --view ${view} --size 8x8 --out ${out}/x.png)
 render_cli_case(bad_path EXIT 2 STDERR "--path" ARGS render --cloud ${scene} --view ${view} --path raytrace --out ${out}/x.png)
 render_cli_case(no_view EXIT 2 STDERR "--view is required" ARGS render --cloud ${scene} --out ${out}/x.png)
+
+# `handloco replay --render`: frames along a synthesized 3 s session (270 steps of the right
+# hand) on a coarse warehouse, and the flags' error cases.
+set(replay_capture ${out}/replay_render.capture.csv)
+set(replay_frames ${out}/replay_frames)
+set(replay_model ${PROJECT_SOURCE_DIR}/assets/models/gesture-pose.json)
+add_test(NAME cli.render_replay_setup COMMAND ${CMAKE_COMMAND} -E rm -rf ${replay_frames})
+add_test(NAME cli.render_replay_capture COMMAND handloco synth --sequence 3 --seed 5 --out ${replay_capture})
+set_tests_properties(cli.render_replay_setup cli.render_replay_capture PROPERTIES FIXTURES_SETUP render_replay)
+set(replay_args replay --capture ${replay_capture} --model ${replay_model} --out ${out}/replay_render)
+function(replay_render_case name)
+  render_cli_case(${name} ${ARGN})
+  set_tests_properties(cli.render_${name} PROPERTIES FIXTURES_REQUIRED render_replay)
+endfunction()
+replay_render_case(replay_frames EXIT 0
+  STDOUT "270 frames of the right hand.*rendered 14 frames \\(every 20, 96x64, [0-9]+ points.*replay_frames"
+  FILES ${replay_frames}/frame_000000.png ${replay_frames}/frame_000260.png ${out}/replay_render/trajectory.csv
+  ARGS ${replay_args} --render ${replay_frames} --every 20 --size 96x64 --cloud ${scene} --voxel 0.1)
+set_tests_properties(cli.render_replay_frames PROPERTIES FIXTURES_SETUP render_replay_frames)
+# Steps 0, 20, ..., 260 and no others.
+add_test(NAME cli.render_replay_frame_count COMMAND ${CMAKE_COMMAND} -DDIR=${replay_frames} -DGLOB=frame_*.png -DCOUNT=14
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/CountFiles.cmake)
+set_tests_properties(cli.render_replay_frame_count PROPERTIES FIXTURES_REQUIRED render_replay_frames)
+replay_render_case(replay_bad_every EXIT 2 STDERR "--every" ARGS ${replay_args} --render ${out}/x --every 0)
+replay_render_case(replay_every_not_a_number EXIT 2 STDERR "--every" ARGS ${replay_args} --render ${out}/x --every often)
+replay_render_case(replay_bad_size EXIT 2 STDERR "--size.*WxH" ARGS ${replay_args} --render ${out}/x --size 96by64)
+replay_render_case(replay_tiny_size EXIT 2 STDERR "--size.*16\\.\\.8192" ARGS ${replay_args} --render ${out}/x --size 8x8)
+replay_render_case(replay_every_needs_render EXIT 2 STDERR "--every requires --render" ARGS ${replay_args} --every 5)
+replay_render_case(replay_missing_cloud EXIT 1 STDERR "no_such\\.ply: file does not exist"
+  ARGS ${replay_args} --render ${out}/x --cloud ${out}/no_such.ply)
+# No ffmpeg on PATH (PATH emptied for this test): a clear error before any work.
+replay_render_case(replay_video_needs_ffmpeg EXIT 1 STDERR "--video needs ffmpeg on PATH"
+  ARGS ${replay_args} --render ${out}/x --video ${out}/replay.mp4)
+set_property(TEST cli.render_replay_video_needs_ffmpeg APPEND PROPERTY ENVIRONMENT PATH=${out}/no_such_dir)
+find_program(HANDLOCO_FFMPEG ffmpeg)
+if(HANDLOCO_FFMPEG)
+  replay_render_case(replay_video EXIT 0 STDOUT "video -> .*replay\\.mp4" FILES ${out}/replay.mp4
+    ARGS ${replay_args} --render ${out}/replay_video_frames --every 30 --size 96x64 --cloud ${scene} --voxel 0.1
+    --video ${out}/replay.mp4)
+endif()

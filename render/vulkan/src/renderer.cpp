@@ -1,8 +1,11 @@
 // The frame: cull, upload uniforms, record the passes, submit, read back (renderer.hpp).
 //
-//   compute path:  fill words with ~0 -> raster.comp -> resolve.comp ─┐
-//   points path:   render pass (POINT_LIST, depth test) ───────────────┴─> scene colour + eye depth
-//   post.comp (background, EDL) -> output -> overlay pass (hand, vignette) -> copy to host
+//   compute path:  fill words with ~0 -> raster.comp -> post_words.comp (reads the words) ─┐
+//   points path:   render pass (POINT_LIST, depth test) -> post.comp (reads the images) ───┴─>
+//   output (background, EDL) -> overlay pass (hand, vignette) -> copy to host
+// Timestamps bracket the same spans on both paths: from the first command to the points
+// being drawn into what the post pass reads (FrameStats::points_gpu_ms), and on to the end
+// of the post pass (scene_gpu_ms).
 //
 // Every image stays in VK_IMAGE_LAYOUT_GENERAL; global memory barriers order the passes.
 
@@ -96,7 +99,7 @@ struct Renderer::Impl {
       if (context->timestamps) {
         VkQueryPoolCreateInfo query_info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
         query_info.queryType = VK_QUERY_TYPE_TIMESTAMP;
-        query_info.queryCount = 2;
+        query_info.queryCount = 3;
         vk_check(vkCreateQueryPool(context->device, &query_info, nullptr, &queries), "vkCreateQueryPool");
       }
     } catch (...) {
@@ -316,10 +319,12 @@ FrameStats Renderer::Impl::draw(const FrameDesc& desc) {
   vk_check(vkQueueSubmit(context->queue, 1, &submit, fence), "vkQueueSubmit");
   vk_check(vkWaitForFences(context->device, 1, &fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
   if (queries != VK_NULL_HANDLE) {
-    std::array<std::uint64_t, 2> ticks{};
-    if (vkGetQueryPoolResults(context->device, queries, 0, 2, sizeof(ticks), ticks.data(), sizeof(std::uint64_t),
+    std::array<std::uint64_t, 3> ticks{};
+    if (vkGetQueryPoolResults(context->device, queries, 0, 3, sizeof(ticks), ticks.data(), sizeof(std::uint64_t),
                               VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT) == VK_SUCCESS) {
-      stats.points_gpu_ms = static_cast<double>(ticks[1] - ticks[0]) * context->properties.limits.timestampPeriod * 1e-6;
+      const double ms_per_tick = context->properties.limits.timestampPeriod * 1e-6;
+      stats.points_gpu_ms = static_cast<double>(ticks[1] - ticks[0]) * ms_per_tick;
+      stats.scene_gpu_ms = static_cast<double>(ticks[2] - ticks[0]) * ms_per_tick;
     }
   }
   last_layers = layers;
@@ -334,7 +339,7 @@ void Renderer::Impl::record(const FrameDesc& desc, RasterPath path, const std::v
   VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
   vk_check(vkBeginCommandBuffer(cmd, &begin), "vkBeginCommandBuffer");
-  if (queries != VK_NULL_HANDLE) vkCmdResetQueryPool(cmd, queries, 0, 2);
+  if (queries != VK_NULL_HANDLE) vkCmdResetQueryPool(cmd, queries, 0, 3);
 
   const VkExtent2D extent{targets.width, targets.height};
   const VkViewport viewport{0.0f, 0.0f, static_cast<float>(extent.width), static_cast<float>(extent.height), 0.0f, 1.0f};
@@ -346,6 +351,7 @@ void Renderer::Impl::record(const FrameDesc& desc, RasterPath path, const std::v
   // this frame are ordered by the barriers below.
   if (queries != VK_NULL_HANDLE) vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, queries, 0);
   if (path == RasterPath::Compute) {
+    // A transfer fill, not a shader: on lavapipe it is a memset (~0.4 ms for 1280 x 720).
     vkCmdFillBuffer(cmd, targets.words.buffer, 0, VK_WHOLE_SIZE, 0xFFFFFFFFu);
     barrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
             VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
@@ -356,11 +362,7 @@ void Renderer::Impl::record(const FrameDesc& desc, RasterPath path, const std::v
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelines.raster);
       vkCmdPushConstants(cmd, pipelines.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
       vkCmdDispatch(cmd, x, groups(n, x), 1);
-      barrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-              VK_ACCESS_SHADER_READ_BIT);
     }
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelines.resolve);
-    vkCmdDispatch(cmd, groups(extent.width, 16), groups(extent.height, 16), targets.layers);
   } else {
     std::array<VkClearValue, 3> clears{};
     clears[2].depthStencil = {1.0f, 0};
@@ -391,12 +393,14 @@ void Renderer::Impl::record(const FrameDesc& desc, RasterPath path, const std::v
     vkCmdEndRenderPass(cmd);
   }
   if (queries != VK_NULL_HANDLE) vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries, 1);
-  barrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
-          VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-          VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
+  // The points (the fill too, on a frame with nothing visible) before the post pass reads them.
+  barrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+          VK_ACCESS_TRANSFER_WRITE_BIT | VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
+          VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
 
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelines.post);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, path == RasterPath::Compute ? pipelines.post_words : pipelines.post);
   vkCmdDispatch(cmd, groups(extent.width, 16), groups(extent.height, 16), targets.layers);
+  if (queries != VK_NULL_HANDLE) vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries, 2);
   barrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
           VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT);
 

@@ -11,11 +11,11 @@ namespace handloco::vulkan::detail::spirv {
 inline constexpr std::uint32_t kRaster[] =
 #include "raster.comp.inc"
 ;
-inline constexpr std::uint32_t kResolve[] =
-#include "resolve.comp.inc"
-;
 inline constexpr std::uint32_t kPost[] =
 #include "post.comp.inc"
+;
+inline constexpr std::uint32_t kPostWords[] =
+#include "post_words.comp.inc"
 ;
 inline constexpr std::uint32_t kPointsVert[] =
 #include "points.vert.inc"

@@ -211,7 +211,7 @@ Pipelines create_pipelines(const VkContext& context) {
 
     if (context.int64_atomics) {
       p.raster = make_compute(context, p.layout, spirv::kRaster);
-      p.resolve = make_compute(context, p.layout, spirv::kResolve);
+      p.post_words = make_compute(context, p.layout, spirv::kPostWords);
     }
     p.post = make_compute(context, p.layout, spirv::kPost);
   } catch (...) {
@@ -222,7 +222,7 @@ Pipelines create_pipelines(const VkContext& context) {
 }
 
 void destroy(const VkContext& context, Pipelines& p) {
-  for (VkPipeline pipeline : {p.raster, p.resolve, p.post}) {
+  for (VkPipeline pipeline : {p.raster, p.post_words, p.post}) {
     if (pipeline != VK_NULL_HANDLE) vkDestroyPipeline(context.device, pipeline, nullptr);
   }
   if (p.pool != VK_NULL_HANDLE) vkDestroyDescriptorPool(context.device, p.pool, nullptr);  // frees the set

@@ -36,8 +36,8 @@ struct Pipelines {
   VkDescriptorPool pool = VK_NULL_HANDLE;
   VkDescriptorSet set = VK_NULL_HANDLE;
   VkPipeline raster = VK_NULL_HANDLE;   // compute path (VK_NULL_HANDLE without 64-bit atomics)
-  VkPipeline resolve = VK_NULL_HANDLE;  // compute path
-  VkPipeline post = VK_NULL_HANDLE;     // background + EDL, both paths
+  VkPipeline post = VK_NULL_HANDLE;        // background + EDL from the scene images: POINT_LIST path
+  VkPipeline post_words = VK_NULL_HANDLE;  // the same from the rasterizer's words: compute path
 };
 
 struct LayeredPipelines {

@@ -75,7 +75,12 @@ struct FrameStats {
   std::uint32_t batches_total = 0;
   std::uint32_t batches_drawn = 0;
   std::uint64_t points_submitted = 0;  // points in the drawn batches
-  double points_gpu_ms = -1.0;         // GPU time of the point pass (timestamps), -1 if unavailable
+  // GPU times (timestamps), -1 if unavailable; the same spans on both paths. The point pass:
+  // from the first command until the points are drawn into what the post pass reads
+  // (compute: fill + raster into the words; POINT_LIST: the render pass with its clears).
+  double points_gpu_ms = -1.0;
+  // From the first command to the end of the post pass (background, EDL): the scene image.
+  double scene_gpu_ms = -1.0;
   double frame_ms = 0.0;               // CPU wall time: record, submit, wait
 };
 

@@ -1,0 +1,126 @@
+// Frames along a replay (replay_frames.hpp): the eye and the hand go through the same
+// world-from-tracking view as the pipe produced (math, no GPU), and a replay rendered on
+// lavapipe shows the hand in the colour of the mode it was in at that step.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <numbers>
+#include <vector>
+
+#include "core/test_hands.hpp"
+#include "handloco/capture_writer.hpp"
+#include "handloco/replay.hpp"
+#include "handloco/vulkan/replay_frames.hpp"
+#include "render/vk_test_support.hpp"
+
+namespace handloco::vulkan::testing {
+namespace {
+
+using handloco::test::StickPose;
+using handloco::test::stick_hand;
+
+constexpr std::int64_t kFrameNs = 13'888'889;  // 72 Hz
+
+Pose at(Eigen::Vector3d position, Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity()) {
+  Pose p;
+  p.position = position;
+  p.orientation = orientation;
+  return p;
+}
+
+TEST(ReplayFrames, TheEyeIsTheViewTimesTheHead) {
+  StepResult step;
+  step.view = at({1.0, 0.0, -2.0}, Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitY())));
+  const Pose head = at({0.5, 1.5, 0.0});
+  const ViewPose eye = eye_in_world(step, &head);
+  // Yaw +90 degrees carries tracking +X onto world -Z.
+  EXPECT_TRUE(eye.position.isApprox(Eigen::Vector3f(1.0f, 1.5f, -2.5f), 1e-5f)) << eye.position.transpose();
+  EXPECT_NEAR(eye.orientation.angularDistance(step.view.orientation.cast<float>()), 0.0f, 1e-5f);
+  // No head: a standing eye 1.6 m above the tracking origin.
+  const ViewPose standing = eye_in_world(step, nullptr);
+  EXPECT_TRUE(standing.position.isApprox(Eigen::Vector3f(1.0f, kDefaultEyeHeightM, -2.0f), 1e-5f));
+}
+
+TEST(ReplayFrames, TheHandIsPlacedByTheSameViewAndColouredByTheMode) {
+  StepResult step;
+  step.view = at({0.0, 0.0, -3.0});
+  step.mode = Mode::Rotation;
+  step.vignette = 0.4;
+  const HandFrame hand = stick_hand(StickPose::Fist, at({0.1, 1.0, -0.3}), 0);
+  const ReplayStep s{0, &hand, nullptr, step};
+  const FrameDesc desc = replay_frame_desc(s, ReplayFrameOptions{});
+  ASSERT_TRUE(desc.hand.has_value());
+  EXPECT_EQ(desc.hand->color, mode_color(Mode::Rotation));
+  const Eigen::Vector3f first = hand.joints[0].position + Eigen::Vector3f(0.0f, 0.0f, -3.0f);  // V: 3 m along -Z
+  EXPECT_TRUE(desc.hand->joints.front().isApprox(first, 1e-5f));
+  EXPECT_FLOAT_EQ(desc.vignette, 0.4f);
+  const ReplayStep no_hand{0, nullptr, nullptr, step};
+  EXPECT_FALSE(replay_frame_desc(no_hand, ReplayFrameOptions{}).hand.has_value());
+}
+
+class VkReplayFrames : public VkTest {};
+
+TEST_F(VkReplayFrames, BadOptionsThrow) {
+  ReplayFrameOptions every0;
+  every0.every = 0;
+  EXPECT_THROW(ReplayFrameWriter(*renderer, every0), std::invalid_argument);
+  ReplayFrameOptions tiny;
+  tiny.width = 8;
+  EXPECT_THROW(ReplayFrameWriter(*renderer, tiny), std::invalid_argument);
+}
+
+// 0.5 s of a fist moving 10 cm (translation), then 0.5 s flat (fixed); the hand 0.3 m ahead
+// and 0.2 m below a head at 1.2 m, so it is in view; a grey floor far below.
+TEST_F(VkReplayFrames, AFrameDuringTranslationShowsTheHandInTheTranslationColour) {
+  const auto dir = std::filesystem::path(HANDLOCO_BINARY_DIR) / "test_vk_replay_frames";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::vector<CaptureRow> rows;
+  for (int i = 0; i < 72; ++i) {
+    CaptureRow row;
+    row.frame = stick_hand(i < 36 ? StickPose::Fist : StickPose::Flat, at({0.1 * std::min(i, 35) / 35.0, 1.0, -0.3}),
+                           i * kFrameNs);
+    row.head = at({0.0, 1.2, 0.0});
+    rows.push_back(row);
+  }
+  write_capture(dir / "session.capture.csv", CaptureMetadata{}, rows);
+
+  render::PointCloud floor;
+  for (float x = -5.0f; x < 5.0f; x += 0.1f) {
+    for (float z = -10.0f; z < 0.0f; z += 0.1f) floor.vertices.emplace_back(x, -2.0f, z, 100, 100, 100);
+  }
+  renderer->set_cloud(floor);
+  ReplayFrameOptions frame_options;
+  frame_options.dir = dir / "frames";
+  frame_options.every = 10;
+  frame_options.width = 160;
+  frame_options.height = 120;
+  frame_options.edl = false;
+  std::filesystem::create_directories(frame_options.dir);
+  ReplayFrameWriter writer(*renderer, frame_options);
+  ReplayOptions options;
+  options.capture = dir / "session.capture.csv";
+  options.out_dir = dir / "out";
+  std::vector<Mode> modes;
+  options.on_step = [&](const ReplayStep& s) {
+    modes.push_back(s.step.mode);
+    writer(s);
+  };
+  run_replay(handloco::test::hand_built_model(), options);
+
+  // Steps 0, 10, ..., 70: eight frames, named by step.
+  ASSERT_EQ(writer.files().size(), 8u);
+  EXPECT_EQ(writer.files()[2].filename(), "frame_000020.png");
+  ASSERT_EQ(modes[20], Mode::Translation);
+  ASSERT_EQ(modes[60], Mode::Fixed);
+  const RgbImage translating = read_png(writer.files()[2]);
+  const RgbImage fixed = read_png(writer.files()[6]);
+  EXPECT_GT(count_pixels(translating, mode_color(Mode::Translation)), 20);
+  EXPECT_EQ(count_pixels(translating, mode_color(Mode::Fixed)), 0);
+  EXPECT_GT(count_pixels(fixed, mode_color(Mode::Fixed)), 20);
+  EXPECT_EQ(count_pixels(fixed, mode_color(Mode::Translation)), 0);
+}
+
+}  // namespace
+}  // namespace handloco::vulkan::testing

@@ -31,5 +31,7 @@ void add_synth_command(CLI::App& app, Action& action);
 void add_cloud_command(CLI::App& app, Action& action);
 // Adds `render` (one frame of a cloud to a PNG, headless Vulkan); built only with HANDLOCO_WITH_RENDER.
 void add_render_command(CLI::App& app, Action& action);
+// Adds `xr` (the live pipe on an OpenXR runtime); built only with HANDLOCO_WITH_XR.
+void add_xr_command(CLI::App& app, Action& action);
 
 }  // namespace handloco::app

@@ -25,6 +25,9 @@ int main(int argc, char** argv) {
   add_cloud_command(app, action);
   add_render_command(app, action);
 #endif
+#ifdef HANDLOCO_HAS_XR
+  add_xr_command(app, action);
+#endif
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,241 @@
+// `handloco xr --headless`, the real binary, through Debian's OpenXR loader
+// against the replay runtime, with XR_APILAYER_LUNARG_core_validation on.
+// The pipe must see what `handloco replay` sees: same frames, same poses.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "handloco/capture_reader.hpp"
+#include "xr_run.hpp"
+
+namespace fs = std::filesystem;
+using handloco::xr_test::run;
+using handloco::xr_test::RunResult;
+using Env = std::map<std::string, std::optional<std::string>>;
+
+namespace {
+
+const std::string kHandloco = HANDLOCO_EXE;
+const std::string kModel = std::string(HANDLOCO_SOURCE_DIR) + "/assets/models/gesture-pose.json";
+const std::string kDemo = std::string(HANDLOCO_SOURCE_DIR) + "/assets/captures/demo.capture.csv";
+const fs::path kWork = fs::path(HANDLOCO_TEST_WORK_DIR);
+
+// The synthesized session: 4 s at 72 Hz, both hands (the runtime's default rate).
+fs::path session_capture() {
+  static const fs::path path = [] {
+    const fs::path p = kWork / "session.capture.csv";
+    fs::remove(p);
+    fs::remove(p.string() + ".partial");  // left by an interrupted earlier run, which synth would refuse
+    const RunResult r = run({kHandloco, "synth", "--sequence", "4", "--seed", "3", "--rate", "72", "--out", p.string()},
+                            {}, (kWork / "synth").string());
+    if (r.exit_code != 0) throw std::runtime_error("handloco synth failed: " + r.err);
+    return p;
+  }();
+  return path;
+}
+
+Env xr_env(const std::string& capture) {
+  return {{"XR_RUNTIME_JSON", std::string(HANDLOCO_REPLAY_RUNTIME_JSON)},
+          {"XR_ENABLE_API_LAYERS", std::string("XR_APILAYER_LUNARG_core_validation")},
+          {"XR_API_LAYER_PATH", std::string(HANDLOCO_XR_LAYER_PATH)},
+          {"HANDLOCO_REPLAY_CAPTURE", capture},
+          {"HANDLOCO_REPLAY_RATE", std::nullopt},
+          {"HANDLOCO_REPLAY_FRAMES_DIR", std::nullopt},
+          {"HANDLOCO_REPLAY_NO_HAND_TRACKING", std::nullopt}};
+}
+
+RunResult run_xr(const std::string& name, const Env& env, const std::vector<std::string>& extra = {}) {
+  const fs::path dir = kWork / name;
+  fs::remove_all(dir);
+  std::vector<std::string> argv = {kHandloco, "xr", "--headless", "--model", kModel, "--out", (dir / "out").string()};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return run(argv, env, dir.string());
+}
+
+fs::path replay(const std::string& name, const std::string& capture) {
+  const fs::path dir = kWork / name / "replay";
+  const RunResult r =
+      run({kHandloco, "replay", "--capture", capture, "--model", kModel, "--out", dir.string()}, {}, dir.string());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return dir / "trajectory.csv";
+}
+
+std::vector<std::vector<std::string>> read_csv(const fs::path& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    std::string cell;
+    while (std::getline(s, cell, ',')) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+// Same frames (t_ns shifted by the runtime's constant offset), same hand,
+// gesture and mode, probabilities and view poses within 1e-5.
+void expect_same_trajectory(const fs::path& xr, const fs::path& reference, std::int64_t expected_offset) {
+  const auto a = read_csv(xr);
+  const auto b = read_csv(reference);
+  ASSERT_EQ(a.size(), b.size()) << xr << " vs " << reference;
+  ASSERT_FALSE(a.empty());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].size(), 14u);
+    ASSERT_EQ(b[i].size(), 14u);
+    EXPECT_EQ(std::stoll(a[i][0]) - std::stoll(b[i][0]), expected_offset) << "row " << i;
+    for (std::size_t c : {1u, 2u, 6u}) EXPECT_EQ(a[i][c], b[i][c]) << "row " << i << " column " << c;
+    for (std::size_t c = 3; c < 14; ++c) {
+      if (c == 6) continue;
+      if (b[i][c].empty()) {
+        EXPECT_TRUE(a[i][c].empty()) << "row " << i << " column " << c;
+        continue;
+      }
+      ASSERT_FALSE(a[i][c].empty()) << "row " << i << " column " << c;
+      EXPECT_NEAR(std::stod(a[i][c]), std::stod(b[i][c]), 1e-5) << "row " << i << " column " << c;
+    }
+  }
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+void expect_validated_clean(const RunResult& r) {
+  // The layer announces itself once it is loaded: proof that it checked the run.
+  EXPECT_NE((r.out + r.err).find("Core Validation"), std::string::npos) << "the validation layer did not load:\n"
+                                                                         << r.err;
+  EXPECT_EQ(count(r.out + r.err, "VALID_ERROR"), 0u) << r.out << r.err;
+}
+
+}  // namespace
+
+TEST(XrHeadless, TrajectoryEqualsReplayAtTheCapturesRate) {
+  const std::string capture = session_capture().string();
+  const RunResult r = run_xr("same_as_replay", xr_env(capture));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_validated_clean(r);
+  EXPECT_NE(r.out.find("xr: 288 frames from 'handloco replay runtime'"), std::string::npos) << r.out;
+  // synth starts at t = 0; XrTime must be positive, so the runtime starts it at 1 s.
+  expect_same_trajectory(kWork / "same_as_replay/out/trajectory.csv", replay("same_as_replay", capture),
+                         1'000'000'000);
+}
+
+TEST(XrHeadless, SessionLifecycleEndsCleanlyAtEndOfCapture) {
+  const RunResult r = run_xr("lifecycle", xr_env(session_capture().string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_validated_clean(r);
+  std::vector<std::string> states;
+  std::stringstream s(r.err);
+  for (std::string line; std::getline(s, line);) {
+    const std::string prefix = "handloco xr: session ";
+    if (line.rfind(prefix, 0) == 0) states.push_back(line.substr(prefix.size()));
+  }
+  const std::vector<std::string> expected = {"IDLE", "READY", "SYNCHRONIZED", "VISIBLE", "FOCUSED", "VISIBLE",
+                                             "SYNCHRONIZED", "STOPPING", "IDLE", "EXITING"};
+  EXPECT_EQ(states, expected) << r.err;
+}
+
+TEST(XrHeadless, DropoutsMatchReplayAndStayUnclassified) {
+  // The bundled demo session: 45 Hz, with tracking dropouts of the right hand.
+  Env env = xr_env(kDemo);
+  env["HANDLOCO_REPLAY_RATE"] = "45";
+  const RunResult r = run_xr("dropouts", env);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_validated_clean(r);
+  const fs::path xr = kWork / "dropouts/out/trajectory.csv";
+  expect_same_trajectory(xr, replay("dropouts", kDemo), 1'000'000'000);
+  std::size_t unclassified = 0;
+  for (const auto& row : read_csv(xr)) unclassified += row[2].empty() ? 1 : 0;
+  EXPECT_GT(unclassified, 0u) << "the demo's dropouts should leave frames unclassified";
+}
+
+TEST(XrHeadless, RecordingReplaysToTheSameTrajectory) {
+  const std::string capture = session_capture().string();
+  const fs::path record = kWork / "record" / "live.capture.csv";
+  fs::remove_all(kWork / "record");
+  fs::create_directories(kWork / "record");
+  const RunResult r = run(
+      {kHandloco, "xr", "--headless", "--model", kModel, "--out", (kWork / "record/out").string(), "--record",
+       record.string()},
+      xr_env(capture), (kWork / "record").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = handloco::read_capture(record);
+  ASSERT_EQ(rows.size(), 2u * 288u);  // both hands, every frame
+  EXPECT_EQ(rows.front().frame.t_ns, 1'000'000'000);
+  EXPECT_TRUE(rows.front().head.has_value());
+  // Replaying the recording walks the live path again: the XrTimes are kept.
+  expect_same_trajectory(kWork / "record/out/trajectory.csv", replay("record", record.string()), 0);
+}
+
+TEST(XrHeadless, OtherRateInterpolatesAndStillEnds) {
+  Env env = xr_env(session_capture().string());
+  env["HANDLOCO_REPLAY_RATE"] = "144";
+  const RunResult r = run_xr("rate144", env);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_validated_clean(r);
+  // 4 s of capture (last row at 287/72 s) at 144 Hz: frames 0..574.
+  EXPECT_NE(r.out.find("xr: 575 frames"), std::string::npos) << r.out;
+}
+
+TEST(XrHeadless, MissingCaptureVariableIsAClearError) {
+  Env env = xr_env("");
+  env["HANDLOCO_REPLAY_CAPTURE"] = std::nullopt;
+  // Without layers the runtime's XR_ERROR_RUNTIME_FAILURE reaches the app as is.
+  Env bare = env;
+  bare["XR_ENABLE_API_LAYERS"] = std::nullopt;
+  const RunResult r = run_xr("no_capture", bare);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("HANDLOCO_REPLAY_CAPTURE is not set"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("xrCreateInstance(&info, &instance_) failed: XR_ERROR_RUNTIME_FAILURE"), std::string::npos)
+      << r.err;
+  // Under core validation (1.0.20) the layer trips over the failed create and
+  // the loader reports XR_ERROR_INITIALIZATION_FAILED instead: still exit 1,
+  // still the runtime's message, never a crash.
+  const RunResult v = run_xr("no_capture_validated", env);
+  EXPECT_EQ(v.exit_code, 1);
+  EXPECT_NE(v.err.find("HANDLOCO_REPLAY_CAPTURE is not set"), std::string::npos) << v.err;
+  EXPECT_NE(v.err.find("xrCreateInstance"), std::string::npos) << v.err;
+}
+
+TEST(XrHeadless, UnreadableCaptureNamesTheFile) {
+  const RunResult r = run_xr("bad_capture", xr_env((kWork / "no_such.capture.csv").string()));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("no_such.capture.csv"), std::string::npos) << r.err;
+}
+
+TEST(XrHeadless, BadRateIsAClearError) {
+  Env env = xr_env(session_capture().string());
+  env["HANDLOCO_REPLAY_RATE"] = "fast";
+  const RunResult r = run_xr("bad_rate", env);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("HANDLOCO_REPLAY_RATE='fast'"), std::string::npos) << r.err;
+}
+
+TEST(XrHeadless, RuntimeWithoutHandTrackingIsRefused) {
+  Env env = xr_env(session_capture().string());
+  env["HANDLOCO_REPLAY_NO_HAND_TRACKING"] = "1";
+  const RunResult r = run_xr("no_hands", env);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("does not offer XR_EXT_hand_tracking"), std::string::npos) << r.err;
+}
+
+TEST(XrHeadless, NoRuntimeIsAClearError) {
+  Env env = xr_env(session_capture().string());
+  env["XR_RUNTIME_JSON"] = (kWork / "no_such_runtime.json").string();
+  const RunResult r = run_xr("no_runtime", env);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("XR_ERROR_RUNTIME_UNAVAILABLE"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("XR_RUNTIME_JSON"), std::string::npos) << r.err;
+}

@@ -1,0 +1,51 @@
+# xr/: the OpenXR side. Two pieces:
+#   replay_runtime/  an OpenXR runtime (a shared library the real loader loads via
+#                    XR_RUNTIME_JSON) that serves a recorded capture on a virtual clock;
+#   handloco_xr      the application side of `handloco xr`: instance, session, frame
+#                    loop, hand trackers -> core's Pipeline.
+# core/ never sees OpenXR; render/ never sees OpenXR.
+
+# Debian's OpenXR 1.0.20 ships no CMake package: headers + openxr.pc.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(OPENXR QUIET IMPORTED_TARGET openxr)
+endif()
+find_path(HANDLOCO_OPENXR_INCLUDE_DIR openxr/openxr.h openxr/openxr_reflection.h HINTS ${OPENXR_INCLUDE_DIRS})
+find_library(HANDLOCO_OPENXR_LOADER NAMES openxr_loader HINTS ${OPENXR_LIBRARY_DIRS})
+if(NOT HANDLOCO_OPENXR_INCLUDE_DIR OR NOT HANDLOCO_OPENXR_LOADER)
+  message(FATAL_ERROR "OpenXR not found (openxr/openxr.h, libopenxr_loader): install the Debian packages "
+                      "libopenxr-dev and libopenxr-loader1 (scripts/setup --full)")
+endif()
+add_library(handloco_openxr_headers INTERFACE)
+target_include_directories(handloco_openxr_headers SYSTEM INTERFACE ${HANDLOCO_OPENXR_INCLUDE_DIR})
+
+add_subdirectory(replay_runtime)
+
+# The application side, linked by `handloco xr`.
+add_library(handloco_xr
+  src/xr_check.cpp
+  src/xr_instance.cpp
+  src/xr_session.cpp
+  src/xr_hands.cpp
+  src/xr_app.cpp
+)
+add_library(handloco::xr ALIAS handloco_xr)
+target_include_directories(handloco_xr PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(handloco_xr PUBLIC handloco::core PRIVATE handloco_openxr_headers ${HANDLOCO_OPENXR_LOADER})
+handloco_warnings(handloco_xr)
+
+# tests/xr: xr/ comes before the top directory's tests/ (and its
+# enable_testing), so it sets up testing and GTest for itself here.
+if(HANDLOCO_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  # The core validation layer (Debian package openxr-layer-corevalidation) checks every XR test run.
+  find_file(HANDLOCO_XR_LAYER_MANIFEST XrApiLayer_core_validation.${CMAKE_LIBRARY_ARCHITECTURE}.json
+    XrApiLayer_core_validation.json PATHS /usr/share/openxr/1/api_layers/explicit.d NO_DEFAULT_PATH)
+  if(NOT HANDLOCO_XR_LAYER_MANIFEST)
+    message(FATAL_ERROR "the OpenXR core validation layer's manifest was not found: install the Debian "
+                        "package openxr-layer-corevalidation (scripts/setup --full)")
+  endif()
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/xr ${PROJECT_BINARY_DIR}/tests/xr)
+endif()

@@ -1,0 +1,36 @@
+#pragma once
+// `handloco xr`: the live per-frame pipe on an OpenXR runtime (a headset's, or
+// xr/replay_runtime serving a recording). Each frame: both hands
+// (XR_EXT_hand_tracking) and the head at the predicted display time ->
+// Pipeline::step -> one trajectory.csv row, as `handloco replay` writes them.
+//
+// No OpenXR type shows here: the app links handloco::xr and stays loader-agnostic.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "handloco/model_file.hpp"
+#include "handloco/pipeline.hpp"
+
+namespace handloco::xr {
+
+struct XrAppOptions {
+  std::filesystem::path model;   // for messages
+  std::filesystem::path out_dir; // DIR/trajectory.csv
+  std::filesystem::path record;  // empty: no recording; else a capture CSV v1 of both hands + head
+  bool headless = false;         // XR_MND_headless (no graphics); also taken when there is no graphics path
+  PipelineParams pipeline;       // config over default_config()
+};
+
+struct XrAppResult {
+  std::int64_t frames = 0;       // frames stepped (focused)
+  std::string runtime;           // the runtime's name
+  bool session_lost = false;     // the session or instance was lost (outputs kept)
+};
+
+// Runs until the session exits. Throws InputError for bad files and XrError
+// (a std::runtime_error naming the call and source location) for a failed XR call.
+XrAppResult run_xr_app(const GestureModel& model, const XrAppOptions& options);
+
+}  // namespace handloco::xr

@@ -1,0 +1,38 @@
+# handloco_replay_runtime: an OpenXR runtime that replays a capture CSV v1
+# (docs/xr.md). The loader finds it through the manifest written next to the
+# library: XR_RUNTIME_JSON=<build>/xr/replay_runtime/handloco_replay_runtime.json.
+
+# The capture served on a timeline (interpolation): no OpenXR, so its gtest
+# needs no loader. PIC: it goes into the shared runtime.
+add_library(handloco_replay_timeline STATIC capture_timeline.cpp)
+set_target_properties(handloco_replay_timeline PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(handloco_replay_timeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(handloco_replay_timeline PUBLIC handloco::core)
+handloco_warnings(handloco_replay_timeline)
+
+add_library(handloco_replay_runtime MODULE
+  negotiate.cpp
+  runtime.cpp
+  entry_points.cpp
+  spaces.cpp
+)
+target_link_libraries(handloco_replay_runtime PRIVATE handloco_replay_timeline handloco_openxr_headers)
+# Only xrNegotiateLoaderRuntimeInterface leaves the library: everything else the
+# loader reaches through xrGetInstanceProcAddr.
+set_target_properties(handloco_replay_runtime PROPERTIES
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON PREFIX "lib")
+target_link_options(handloco_replay_runtime PRIVATE
+  -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map -Wl,--no-undefined)
+set_property(TARGET handloco_replay_runtime APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exports.map)
+handloco_warnings(handloco_replay_runtime)
+
+# The manifest, next to the library (absolute library_path: it works from any directory).
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/handloco_replay_runtime.json CONTENT
+"{
+    \"file_format_version\": \"1.0.0\",
+    \"runtime\": {
+        \"name\": \"handloco replay runtime\",
+        \"library_path\": \"$<TARGET_FILE:handloco_replay_runtime>\"
+    }
+}
+")

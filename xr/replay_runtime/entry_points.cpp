@@ -1,0 +1,648 @@
+// The OpenXR functions the replay runtime implements, and xrGetInstanceProcAddr.
+//
+// The loader fills its dispatch table with EVERY core function, so the table
+// below names all 55 of OpenXR 1.0 (openxr.h, XR_VERSION_1_0); those this
+// runtime has no use for (actions, swapchains, views) answer
+// XR_ERROR_FUNCTION_UNSUPPORTED through a stub of the right signature.
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string_view>
+
+#include "runtime.hpp"
+
+namespace handloco::replay_runtime {
+namespace {
+
+using Lock = std::lock_guard<std::mutex>;
+
+constexpr std::array<XrExtensionProperties, 2> kExtensions = {{
+    {XR_TYPE_EXTENSION_PROPERTIES, nullptr, XR_EXT_HAND_TRACKING_EXTENSION_NAME, XR_EXT_hand_tracking_SPEC_VERSION},
+    {XR_TYPE_EXTENSION_PROPERTIES, nullptr, XR_MND_HEADLESS_EXTENSION_NAME, XR_MND_headless_SPEC_VERSION},
+}};
+
+constexpr std::array<XrReferenceSpaceType, 3> kSpaces = {
+    XR_REFERENCE_SPACE_TYPE_VIEW, XR_REFERENCE_SPACE_TYPE_LOCAL, XR_REFERENCE_SPACE_TYPE_STAGE};
+
+// The two-call idiom for an array of `count` items.
+template <typename T, typename Fill>
+XrResult two_call(uint32_t capacity, uint32_t* count_out, T* items, uint32_t count, Fill fill) {
+  if (count_out == nullptr) return XR_ERROR_VALIDATION_FAILURE;
+  *count_out = count;
+  if (capacity == 0) return XR_SUCCESS;
+  if (capacity < count) return XR_ERROR_SIZE_INSUFFICIENT;
+  if (items == nullptr) return XR_ERROR_VALIDATION_FAILURE;
+  for (uint32_t i = 0; i < count; ++i) fill(items[i], i);
+  return XR_SUCCESS;
+}
+
+bool valid_pose(const XrPosef& pose) {
+  const auto& q = pose.orientation;
+  const float norm = q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w;
+  return norm > 0.99f && norm < 1.01f;
+}
+
+// --- instance ---
+
+// HANDLOCO_REPLAY_NO_HAND_TRACKING=1 hides XR_EXT_hand_tracking: how the tests
+// meet a runtime without hand tracking.
+bool offers_hand_tracking() {
+  const char* value = std::getenv("HANDLOCO_REPLAY_NO_HAND_TRACKING");
+  return value == nullptr || std::string_view(value) != "1";
+}
+
+XrResult XRAPI_CALL enumerate_instance_extension_properties(const char* layerName, uint32_t capacity,
+                                                            uint32_t* count, XrExtensionProperties* properties) {
+  if (layerName != nullptr) return XR_ERROR_API_LAYER_NOT_PRESENT;
+  const std::size_t first = offers_hand_tracking() ? 0 : 1;  // kExtensions[0] is hand tracking
+  return two_call(capacity, count, properties, static_cast<uint32_t>(kExtensions.size() - first),
+                  [&](XrExtensionProperties& out, uint32_t i) {
+                    std::memcpy(out.extensionName, kExtensions[first + i].extensionName, sizeof(out.extensionName));
+                    out.extensionVersion = kExtensions[first + i].extensionVersion;
+                  });
+}
+
+XrResult XRAPI_CALL enumerate_api_layer_properties(uint32_t capacity, uint32_t* count, XrApiLayerProperties* props) {
+  return two_call(capacity, count, props, 0u, [](XrApiLayerProperties&, uint32_t) {});
+}
+
+XrResult XRAPI_CALL create_instance(const XrInstanceCreateInfo* info, XrInstance* out) {
+  if (info == nullptr || out == nullptr || info->type != XR_TYPE_INSTANCE_CREATE_INFO) {
+    return XR_ERROR_VALIDATION_FAILURE;
+  }
+  if (XR_VERSION_MAJOR(info->applicationInfo.apiVersion) != 1) return XR_ERROR_API_VERSION_UNSUPPORTED;
+  bool hand_tracking = false, headless = false;
+  for (uint32_t i = 0; i < info->enabledExtensionCount; ++i) {
+    const std::string_view name = info->enabledExtensionNames[i];
+    if (name == XR_EXT_HAND_TRACKING_EXTENSION_NAME && offers_hand_tracking()) {
+      hand_tracking = true;
+    } else if (name == XR_MND_HEADLESS_EXTENSION_NAME) {
+      headless = true;
+    } else {
+      return XR_ERROR_EXTENSION_NOT_PRESENT;
+    }
+  }
+  Lock lock(runtime_mutex());
+  if (current_instance()) return XR_ERROR_LIMIT_REACHED;  // one instance per process
+  auto instance = make_instance_from_environment();
+  if (!instance) return XR_ERROR_RUNTIME_FAILURE;
+  instance->hand_tracking = hand_tracking;
+  instance->headless = headless;
+  current_instance() = std::move(instance);
+  *out = reinterpret_cast<XrInstance>(current_instance().get());
+  return XR_SUCCESS;
+}
+
+XrResult XRAPI_CALL destroy_instance(XrInstance handle) {
+  Lock lock(runtime_mutex());
+  if (find_instance(handle) == nullptr) return XR_ERROR_HANDLE_INVALID;
+  current_instance().reset();  // with its session, spaces and trackers
+  return XR_SUCCESS;
+}
+
+XrResult XRAPI_CALL get_instance_properties(XrInstance handle, XrInstanceProperties* properties) {
+  Lock lock(runtime_mutex());
+  if (find_instance(handle) == nullptr) return XR_ERROR_HANDLE_INVALID;
+  if (properties == nullptr || properties->type != XR_TYPE_INSTANCE_PROPERTIES) return XR_ERROR_VALIDATION_FAILURE;
+  properties->runtimeVersion = XR_MAKE_VERSION(0, 1, 0);
+  std::strncpy(properties->runtimeName, "handloco replay runtime", XR_MAX_RUNTIME_NAME_SIZE - 1);
+  return XR_SUCCESS;
+}
+
+XrResult XRAPI_CALL poll_event(XrInstance handle, XrEventDataBuffer* event) {
+  Lock lock(runtime_mutex());
+  Instance* instance = find_instance(handle);
+  if (instance == nullptr) return XR_ERROR_HANDLE_INVALID;
+  if (event == nullptr) return XR_ERROR_VALIDATION_FAILURE;
+  if (instance->events.empty()) return XR_EVENT_UNAVAILABLE;
+  *event = instance->events.front();
+  instance->events.pop_front();
+  return XR_SUCCESS;
+}
+
+XrResult XRAPI_CALL result_to_string(XrInstance handle, XrResult value, char buffer[XR_MAX_RESULT_STRING_SIZE]) {
+  Lock lock(runtime_mutex());
+  if (find_instance(handle) == nullptr) return XR_ERROR_HANDLE_INVALID;
+  const char* name = nullptr;
+  switch (value) {
+#define HANDLOCO_RESULT_CASE(n, v) \
+  case n:                         \
+    name = #n;                    \
+    break;
+    XR_LIST_ENUM_XrResult(HANDLOCO_RESULT_CASE)
+#undef HANDLOCO_RESULT_CASE
+    default:
+      break;
+  }
+  if (name != nullptr) {
+    std::strncpy(buffer, name, XR_MAX_RESULT_STRING_SIZE - 1);
+  } else {
+    std::snprintf(buffer, XR_MAX_RESULT_STRING_SIZE, "XR_%s_%d", value < 0 ? "UNKNOWN_FAILURE" : "UNKNOWN_SUCCESS",
+                  static_cast<int>(value));
+  }
+  buffer[XR_MAX_RESULT_STRING_SIZE - 1] = '\0';
+  return XR_SUCCESS;
+}
+
+XrResult XRAPI_CALL structure_type_to_string(XrInstance handle, XrStructureType value,
+                                             char buffer[XR_MAX_STRUCTURE_NAME_SIZE]) {
+  Lock lock(runtime_mutex());
+  if (find_instance(handle) == nullptr) return XR_ERROR_HANDLE_INVALID;
+  const char* name = nullptr;
+  switch (value) {
+#define HANDLOCO_TYPE_CASE(n, v) \
+  case n:                       \
+    name = #n;                  \
+    break;
+    XR_LIST_ENUM_XrStructureType(HANDLOCO_TYPE_CASE)
+#undef HANDLOCO_TYPE_CASE
+    default:
+      break;
+  }
+  if (name != nullptr) {
+    std::strncpy(buffer, name, XR_MAX_STRUCTURE_NAME_SIZE - 1);
+  } else {
+    std::snprintf(buffer, XR_MAX_STRUCTURE_NAME_SIZE, "XR_UNKNOWN_STRUCTURE_TYPE_%d", static_cast<int>(value));
+  }
+  buffer[XR_MAX_STRUCTURE_NAME_SIZE - 1] = '\0';
+  return XR_SUCCESS;
+}
+
+// --- system ---
+
+XrResult XRAPI_CALL get_system(XrInstance handle, const XrSystemGetInfo* info, XrSystemId* system) {
+  Lock lock(runtime_mutex());
+  if (find_instance(handle) == nullptr) return XR_ERROR_HANDLE_INVALID;
+  if (info == nullptr || system == nullptr || info->type != XR_TYPE_SYSTEM_GET_INFO) {
+    return XR_ERROR_VALIDATION_FAILURE;
+  }
+  if (info->formFactor != XR_FORM_FACTOR_HEAD_MOUNTED_DISPLAY) return XR_ERROR_FORM_FACTOR_UNSUPPORTED;
+  *system = kSystemId;
+  return XR_SUCCESS;
+}
+
+XrResult XRAPI_CALL get_system_properties(XrInstance handle, XrSystemId system, XrSystemProperties* properties) {
+  Lock lock(runtime_mutex());
+  Instance* instance = find_instance(handle);
+  if (instance == nullptr) return XR_ERROR_HANDLE_INVALID;
+  if (system != kSystemId) return XR_ERROR_SYSTEM_INVALID;
+  if (properties == nullptr || properties->type != XR_TYPE_SYSTEM_PROPERTIES) return XR_ERROR_VALIDATION_FAILURE;
+  properties->systemId = kSystemId;
+  properties->vendorId = 0;
+  std::strncpy(properties->systemName, "handloco replay (recorded capture)", XR_MAX_SYSTEM_NAME_SIZE - 1);
+  properties->graphicsProperties = {0, 0, 0};
+  properties->trackingProperties = {XR_TRUE, XR_TRUE};
+  for (auto* next = static_cast<XrBaseOutStructure*>(properties->next); next != nullptr; next = next->next) {
+    if (next->type == XR_TYPE_SYSTEM_HAND_TRACKING_PROPERTIES_EXT) {
+      reinterpret_cast<XrSystemHandTrackingPropertiesEXT*>(next)->supportsHandTracking =
+          instance->hand_tracking ? XR_TRUE : XR_FALSE;
+    }
+  }
+  return XR_SUCCESS;
+}
+
+XrResult XRAPI_CALL enumerate_environment_blend_modes(XrInstance handle, XrSystemId system,
+                                                      XrViewConfigurationType, uint32_t capacity, uint32_t* count,
+                                                      XrEnvironmentBlendMode* modes) {
+  Lock lock(runtime_mutex());
+  if (find_instance(handle) == nullptr) return XR_ERROR_HANDLE_INVALID;
+  if (system != kSystemId) return XR_ERROR_SYSTEM_INVALID;
+  return two_call(capacity, count, modes, 1u,
+                  [](XrEnvironmentBlendMode& out, uint32_t) { out = XR_ENVIRONMENT_BLEND_MODE_OPAQUE; });
+}
+
+// A headless system has no displays: no view configurations.
+XrResult XRAPI_CALL enumerate_view_configurations(XrInstance handle, XrSystemId system, uint32_t capacity,
+                                                  uint32_t* count, XrViewConfigurationType* types) {
+  Lock lock(runtime_mutex());
+  if (find_instance(handle) == nullptr) return XR_ERROR_HANDLE_INVALID;
+  if (system != kSystemId) return XR_ERROR_SYSTEM_INVALID;
+  return two_call(capacity, count, types, 0u, [](XrViewConfigurationType&, uint32_t) {});
+}
+
+XrResult XRAPI_CALL get_view_configuration_properties(XrInstance handle, XrSystemId system, XrViewConfigurationType,
+                                                      XrViewConfigurationProperties*) {
+  Lock lock(runtime_mutex());
+  if (find_instance(handle) == nullptr) return XR_ERROR_HANDLE_INVALID;
+  if (system != kSystemId) return XR_ERROR_SYSTEM_INVALID;
+  return XR_ERROR_VIEW_CONFIGURATION_TYPE_UNSUPPORTED;
+}
+
+XrResult XRAPI_CALL enumerate_view_configuration_views(XrInstance handle, XrSystemId system,
+                                                       XrViewConfigurationType, uint32_t, uint32_t*,
+                                                       XrViewConfigurationView*) {
+  Lock lock(runtime_mutex());
+  if (find_instance(handle) == nullptr) return XR_ERROR_HANDLE_INVALID;
+  if (system != kSystemId) return XR_ERROR_SYSTEM_INVALID;
+  return XR_ERROR_VIEW_CONFIGURATION_TYPE_UNSUPPORTED;
+}
+
+// --- session ---
+
+XrResult XRAPI_CALL create_session(XrInstance handle, const XrSessionCreateInfo* info, XrSession* out) {
+  Lock lock(runtime_mutex());
+  Instance* instance = find_instance(handle);
+  if (instance == nullptr) return XR_ERROR_HANDLE_INVALID;
+  if (info == nullptr || out == nullptr || info->type != XR_TYPE_SESSION_CREATE_INFO) {
+    return XR_ERROR_VALIDATION_FAILURE;
+  }
+  if (info->systemId != kSystemId) return XR_ERROR_SYSTEM_INVALID;
+  // Only headless sessions: a graphics binding needs XR_KHR_vulkan_enable2, not offered yet.
+  if (!instance->headless) return XR_ERROR_GRAPHICS_DEVICE_INVALID;
+  if (instance->session) return XR_ERROR_LIMIT_REACHED;
+  instance->session = std::make_unique<Session>();
+  const XrTime now = instance->frame_time(0);
+  instance->queue_state(XR_SESSION_STATE_IDLE, now);
+  instance->queue_state(XR_SESSION_STATE_READY, now);
+  *out = reinterpret_cast<XrSession>(instance->session.get());
+  return XR_SUCCESS;
+}
+
+XrResult XRAPI_CALL destroy_session(XrSession handle) {
+  Lock lock(runtime_mutex());
+  if (find_session(handle) == nullptr) return XR_ERROR_HANDLE_INVALID;
+  Instance& instance = *current_instance();
+  instance.session.reset();
+  // Its events die with it.
+  std::erase_if(instance.events, [&](const XrEventDataBuffer& e) {
+    return e.type == XR_TYPE_EVENT_DATA_SESSION_STATE_CHANGED &&
+           reinterpret_cast<const XrEventDataSessionStateChanged*>(&e)->session == handle;
+  });
+  return XR_SUCCESS;
+}
+
+XrResult XRAPI_CALL begin_session(XrSession handle, const XrSessionBeginInfo* info) {
+  Lock lock(runtime_mutex());
+  Session* session = find_session(handle);
+  if (session == nullptr) return XR_ERROR_HANDLE_INVALID;
+  if (info == nullptr || info->type != XR_TYPE_SESSION_BEGIN_INFO) return XR_ERROR_VALIDATION_FAILURE;
+  if (session->running) return XR_ERROR_SESSION_RUNNING;
+  if (session->state != XR_SESSION_STATE_READY) return XR_ERROR_SESSION_NOT_READY;
+  // Headless: primaryViewConfigurationType is ignored (there are no views).
+  session->running = true;
+  Instance& instance = *current_instance();
+  const XrTime now = instance.frame_time(session->frame_index);
+  instance.queue_state(XR_SESSION_STATE_SYNCHRONIZED, now);
+  instance.queue_state(XR_SESSION_STATE_VISIBLE, now);
+  instance.queue_state(XR_SESSION_STATE_FOCUSED, now);
+  return XR_SUCCESS;
+}
+
+void queue_stopping(Instance& instance, Session& session) {
+  if (session.stopping_sent) return;
+  session.stopping_sent = true;
+  const XrTime now = instance.frame_time(session.frame_index);
+  // A well-behaved runtime steps down through the states it went up.
+  if (session.state == XR_SESSION_STATE_FOCUSED) instance.queue_state(XR_SESSION_STATE_VISIBLE, now);
+  if (session.state == XR_SESSION_STATE_VISIBLE) instance.queue_state(XR_SESSION_STATE_SYNCHRONIZED, now);
+  instance.queue_state(XR_SESSION_STATE_STOPPING, now);
+}
+
+XrResult XRAPI_CALL end_session(XrSession handle) {
+  Lock lock(runtime_mutex());
+  Session* session = find_session(handle);
+  if (session == nullptr) return XR_ERROR_HANDLE_INVALID;
+  if (!session->running) return XR_ERROR_SESSION_NOT_RUNNING;
+  if (session->state != XR_SESSION_STATE_STOPPING) return XR_ERROR_SESSION_NOT_STOPPING;
+  session->running = false;
+  session->frame_waited = session->frame_begun = false;
+  Instance& instance = *current_instance();
+  const XrTime now = instance.frame_time(session->frame_index);
+  // The capture is over: nothing to restart, so the session exits.
+  instance.queue_state(XR_SESSION_STATE_IDLE, now);
+  instance.queue_state(XR_SESSION_STATE_EXITING, now);
+  return XR_SUCCESS;
+}
+
+XrResult XRAPI_CALL request_exit_session(XrSession handle) {
+  Lock lock(runtime_mutex());
+  Session* session = find_session(handle);
+  if (session == nullptr) return XR_ERROR_HANDLE_INVALID;
+  if (!session->running) return XR_ERROR_SESSION_NOT_RUNNING;
+  queue_stopping(*current_instance(), *session);
+  return XR_SUCCESS;
+}
+
+// --- frames (virtual clock: no sleeping) ---
+
+XrResult XRAPI_CALL wait_frame(XrSession handle, const XrFrameWaitInfo* info, XrFrameState* state) {
+  Lock lock(runtime_mutex());
+  Session* session = find_session(handle);
+  if (session == nullptr) return XR_ERROR_HANDLE_INVALID;
+  if (state == nullptr || state->type != XR_TYPE_FRAME_STATE || (info != nullptr && info->type != XR_TYPE_FRAME_WAIT_INFO)) {
+    return XR_ERROR_VALIDATION_FAILURE;
+  }
+  if (!session->running) return XR_ERROR_SESSION_NOT_RUNNING;
+  const Instance& instance = *current_instance();
+  state->predictedDisplayTime = instance.frame_time(session->frame_index);
+  state->predictedDisplayPeriod = std::llround(1e9 / instance.rate_hz);
+  state->shouldRender = session->state == XR_SESSION_STATE_VISIBLE || session->state == XR_SESSION_STATE_FOCUSED
+                            ? XR_TRUE : XR_FALSE;
+  ++session->frame_index;
+  session->frame_waited = true;
+  return XR_SUCCESS;
+}
+
+XrResult XRAPI_CALL begin_frame(XrSession handle, const XrFrameBeginInfo* info) {
+  Lock lock(runtime_mutex());
+  Session* session = find_session(handle);
+  if (session == nullptr) return XR_ERROR_HANDLE_INVALID;
+  if (info != nullptr && info->type != XR_TYPE_FRAME_BEGIN_INFO) return XR_ERROR_VALIDATION_FAILURE;
+  if (!session->running) return XR_ERROR_SESSION_NOT_RUNNING;
+  if (!session->frame_waited) return XR_ERROR_CALL_ORDER_INVALID;
+  session->frame_waited = false;
+  if (session->frame_begun) return XR_FRAME_DISCARDED;  // the previous begun frame is dropped
+  session->frame_begun = true;
+  return XR_SUCCESS;
+}
+
+XrResult XRAPI_CALL end_frame(XrSession handle, const XrFrameEndInfo* info) {
+  Lock lock(runtime_mutex());
+  Session* session = find_session(handle);
+  if (session == nullptr) return XR_ERROR_HANDLE_INVALID;
+  if (info == nullptr || info->type != XR_TYPE_FRAME_END_INFO) return XR_ERROR_VALIDATION_FAILURE;
+  if (!session->running) return XR_ERROR_SESSION_NOT_RUNNING;
+  if (!session->frame_begun) return XR_ERROR_CALL_ORDER_INVALID;
+  if (info->displayTime <= 0) return XR_ERROR_TIME_INVALID;
+  if (info->environmentBlendMode != XR_ENVIRONMENT_BLEND_MODE_OPAQUE) {
+    return XR_ERROR_ENVIRONMENT_BLEND_MODE_UNSUPPORTED;
+  }
+  if (info->layerCount != 0) return XR_ERROR_LAYER_INVALID;  // headless: no swapchains to show
+  session->frame_begun = false;
+  Instance& instance = *current_instance();
+  // The capture ends after its last row's frame: the next frame would be past it.
+  if (instance.frame_time(session->frame_index) > instance.last_time()) queue_stopping(instance, *session);
+  return XR_SUCCESS;
+}
+
+// --- spaces ---
+
+XrResult XRAPI_CALL enumerate_reference_spaces(XrSession handle, uint32_t capacity, uint32_t* count,
+                                               XrReferenceSpaceType* spaces) {
+  Lock lock(runtime_mutex());
+  if (find_session(handle) == nullptr) return XR_ERROR_HANDLE_INVALID;
+  return two_call(capacity, count, spaces, static_cast<uint32_t>(kSpaces.size()),
+                  [](XrReferenceSpaceType& out, uint32_t i) { out = kSpaces[i]; });
+}
+
+XrResult XRAPI_CALL create_reference_space(XrSession handle, const XrReferenceSpaceCreateInfo* info, XrSpace* out) {
+  Lock lock(runtime_mutex());
+  Session* session = find_session(handle);
+  if (session == nullptr) return XR_ERROR_HANDLE_INVALID;
+  if (info == nullptr || out == nullptr || info->type != XR_TYPE_REFERENCE_SPACE_CREATE_INFO) {
+    return XR_ERROR_VALIDATION_FAILURE;
+  }
+  if (std::find(kSpaces.begin(), kSpaces.end(), info->referenceSpaceType) == kSpaces.end()) {
+    return XR_ERROR_REFERENCE_SPACE_UNSUPPORTED;
+  }
+  if (!valid_pose(info->poseInReferenceSpace)) return XR_ERROR_POSE_INVALID;
+  auto space = std::make_unique<Space>();
+  space->type = info->referenceSpaceType;
+  space->offset = from_xr(info->poseInReferenceSpace);
+  space->offset.orientation.normalize();
+  Space* raw = space.get();
+  session->spaces.emplace(raw, std::move(space));
+  *out = reinterpret_cast<XrSpace>(raw);
+  return XR_SUCCESS;
+}
+
+XrResult XRAPI_CALL get_reference_space_bounds_rect(XrSession handle, XrReferenceSpaceType type, XrExtent2Df* bounds) {
+  Lock lock(runtime_mutex());
+  if (find_session(handle) == nullptr) return XR_ERROR_HANDLE_INVALID;
+  if (bounds == nullptr) return XR_ERROR_VALIDATION_FAILURE;
+  if (std::find(kSpaces.begin(), kSpaces.end(), type) == kSpaces.end()) return XR_ERROR_REFERENCE_SPACE_UNSUPPORTED;
+  *bounds = {0.0f, 0.0f};
+  return XR_SPACE_BOUNDS_UNAVAILABLE;  // a recording knows no play area
+}
+
+XrResult XRAPI_CALL locate_space(XrSpace space_handle, XrSpace base_handle, XrTime time, XrSpaceLocation* location) {
+  Lock lock(runtime_mutex());
+  Space* space = find_space(space_handle);
+  Space* base = find_space(base_handle);
+  if (space == nullptr || base == nullptr) return XR_ERROR_HANDLE_INVALID;
+  if (location == nullptr || location->type != XR_TYPE_SPACE_LOCATION) return XR_ERROR_VALIDATION_FAILURE;
+  if (time <= 0) return XR_ERROR_TIME_INVALID;
+  const Instance& instance = *current_instance();
+  const auto a = locate_in_capture(instance, *space, time);
+  const auto b = locate_in_capture(instance, *base, time);
+  for (auto* next = static_cast<XrBaseOutStructure*>(location->next); next != nullptr; next = next->next) {
+    if (next->type == XR_TYPE_SPACE_VELOCITY) reinterpret_cast<XrSpaceVelocity*>(next)->velocityFlags = 0;
+  }
+  if (!a || !b) {
+    location->locationFlags = 0;
+    location->pose = {{0, 0, 0, 1}, {0, 0, 0}};
+    return XR_SUCCESS;
+  }
+  location->pose = to_xr(compose(inverse(*b), *a));
+  location->locationFlags = XR_SPACE_LOCATION_ORIENTATION_VALID_BIT | XR_SPACE_LOCATION_POSITION_VALID_BIT |
+                            XR_SPACE_LOCATION_ORIENTATION_TRACKED_BIT | XR_SPACE_LOCATION_POSITION_TRACKED_BIT;
+  return XR_SUCCESS;
+}
+
+XrResult XRAPI_CALL destroy_space(XrSpace handle) {
+  Lock lock(runtime_mutex());
+  Space* space = find_space(handle);
+  if (space == nullptr) return XR_ERROR_HANDLE_INVALID;
+  current_instance()->session->spaces.erase(space);
+  return XR_SUCCESS;
+}
+
+// --- XR_EXT_hand_tracking ---
+
+XrResult XRAPI_CALL create_hand_tracker(XrSession handle, const XrHandTrackerCreateInfoEXT* info,
+                                        XrHandTrackerEXT* out) {
+  Lock lock(runtime_mutex());
+  Session* session = find_session(handle);
+  if (session == nullptr) return XR_ERROR_HANDLE_INVALID;
+  if (info == nullptr || out == nullptr || info->type != XR_TYPE_HAND_TRACKER_CREATE_INFO_EXT ||
+      (info->hand != XR_HAND_LEFT_EXT && info->hand != XR_HAND_RIGHT_EXT) ||
+      info->handJointSet != XR_HAND_JOINT_SET_DEFAULT_EXT) {
+    return XR_ERROR_VALIDATION_FAILURE;
+  }
+  auto tracker = std::make_unique<HandTracker>();
+  tracker->hand = info->hand == XR_HAND_LEFT_EXT ? Hand::Left : Hand::Right;
+  HandTracker* raw = tracker.get();
+  session->trackers.emplace(raw, std::move(tracker));
+  *out = reinterpret_cast<XrHandTrackerEXT>(raw);
+  return XR_SUCCESS;
+}
+
+XrResult XRAPI_CALL destroy_hand_tracker(XrHandTrackerEXT handle) {
+  Lock lock(runtime_mutex());
+  HandTracker* tracker = find_tracker(handle);
+  if (tracker == nullptr) return XR_ERROR_HANDLE_INVALID;
+  current_instance()->session->trackers.erase(tracker);
+  return XR_SUCCESS;
+}
+
+XrResult XRAPI_CALL locate_hand_joints(XrHandTrackerEXT handle, const XrHandJointsLocateInfoEXT* info,
+                                       XrHandJointLocationsEXT* locations) {
+  Lock lock(runtime_mutex());
+  HandTracker* tracker = find_tracker(handle);
+  if (tracker == nullptr) return XR_ERROR_HANDLE_INVALID;
+  if (info == nullptr || locations == nullptr || info->type != XR_TYPE_HAND_JOINTS_LOCATE_INFO_EXT ||
+      locations->type != XR_TYPE_HAND_JOINT_LOCATIONS_EXT || locations->jointCount != XR_HAND_JOINT_COUNT_EXT ||
+      locations->jointLocations == nullptr) {
+    return XR_ERROR_VALIDATION_FAILURE;
+  }
+  Space* base = find_space(info->baseSpace);
+  if (base == nullptr) return XR_ERROR_HANDLE_INVALID;
+  if (info->time <= 0) return XR_ERROR_TIME_INVALID;
+  const Instance& instance = *current_instance();
+  XrHandJointVelocitiesEXT* velocities = nullptr;
+  for (auto* next = static_cast<XrBaseOutStructure*>(locations->next); next != nullptr; next = next->next) {
+    if (next->type == XR_TYPE_HAND_JOINT_VELOCITIES_EXT) velocities = reinterpret_cast<XrHandJointVelocitiesEXT*>(next);
+  }
+  if (velocities != nullptr) {
+    if (velocities->jointCount != XR_HAND_JOINT_COUNT_EXT || velocities->jointVelocities == nullptr) {
+      return XR_ERROR_VALIDATION_FAILURE;
+    }
+    for (uint32_t j = 0; j < velocities->jointCount; ++j) velocities->jointVelocities[j] = {0, {0, 0, 0}, {0, 0, 0}};
+  }
+  const HandFrame frame = instance.timeline.hand(tracker->hand, info->time - instance.time_offset);
+  const auto base_pose = locate_in_capture(instance, *base, info->time);
+  locations->isActive = frame.active && base_pose ? XR_TRUE : XR_FALSE;
+  const Pose base_from_capture = base_pose ? inverse(*base_pose) : Pose{};
+  for (std::size_t j = 0; j < kJointCount; ++j) {
+    XrHandJointLocationEXT& out = locations->jointLocations[j];
+    out = {0, {{0, 0, 0, 1}, {0, 0, 0}}, 0.0f};
+    if (locations->isActive == XR_FALSE) continue;  // an inactive hand: every joint invalid
+    const JointPose& joint = frame.joints[j];
+    Pose pose;
+    pose.position = joint.position.cast<double>();
+    pose.orientation = joint.orientation.cast<double>();
+    const XrPosef located = to_xr(compose(base_from_capture, pose));
+    if (joint.position_valid()) out.pose.position = located.position;
+    if (joint.orientation_valid()) out.pose.orientation = located.orientation;
+    // Each half moves into the base space on its own (a position needs only
+    // the base's pose), so a joint valid in one half only stays that way.
+    out.locationFlags = joint.flags;
+    out.radius = joint.radius;
+  }
+  return XR_SUCCESS;
+}
+
+// --- everything else: unsupported, with the right signature ---
+
+template <typename Pfn>
+struct Unsupported;
+template <typename... Args>
+struct Unsupported<XrResult(XRAPI_PTR*)(Args...)> {
+  static XrResult XRAPI_CALL call(Args...) { return XR_ERROR_FUNCTION_UNSUPPORTED; }
+};
+
+struct Entry {
+  std::string_view name;
+  PFN_xrVoidFunction function;
+  const char* extension;  // null: core
+};
+
+template <typename F>
+PFN_xrVoidFunction as_void(F f) {
+  return reinterpret_cast<PFN_xrVoidFunction>(f);
+}
+
+#define HANDLOCO_IMPL(name, impl) Entry{#name, as_void(static_cast<PFN_##name>(impl)), nullptr}
+#define HANDLOCO_UNSUPPORTED(name) Entry{#name, as_void(&Unsupported<PFN_##name>::call), nullptr}
+#define HANDLOCO_EXT(name, impl, ext) Entry{#name, as_void(static_cast<PFN_##name>(impl)), ext}
+
+XrResult XRAPI_CALL get_instance_proc_addr_impl(XrInstance, const char*, PFN_xrVoidFunction*);
+
+const std::array<Entry, 58>& entries() {
+  static const std::array<Entry, 58> table = {
+      // The 55 functions of OpenXR 1.0.
+      HANDLOCO_IMPL(xrGetInstanceProcAddr, get_instance_proc_addr_impl),
+      HANDLOCO_IMPL(xrEnumerateApiLayerProperties, enumerate_api_layer_properties),
+      HANDLOCO_IMPL(xrEnumerateInstanceExtensionProperties, enumerate_instance_extension_properties),
+      HANDLOCO_IMPL(xrCreateInstance, create_instance),
+      HANDLOCO_IMPL(xrDestroyInstance, destroy_instance),
+      HANDLOCO_IMPL(xrGetInstanceProperties, get_instance_properties),
+      HANDLOCO_IMPL(xrPollEvent, poll_event),
+      HANDLOCO_IMPL(xrResultToString, result_to_string),
+      HANDLOCO_IMPL(xrStructureTypeToString, structure_type_to_string),
+      HANDLOCO_IMPL(xrGetSystem, get_system),
+      HANDLOCO_IMPL(xrGetSystemProperties, get_system_properties),
+      HANDLOCO_IMPL(xrEnumerateEnvironmentBlendModes, enumerate_environment_blend_modes),
+      HANDLOCO_IMPL(xrCreateSession, create_session),
+      HANDLOCO_IMPL(xrDestroySession, destroy_session),
+      HANDLOCO_IMPL(xrEnumerateReferenceSpaces, enumerate_reference_spaces),
+      HANDLOCO_IMPL(xrCreateReferenceSpace, create_reference_space),
+      HANDLOCO_IMPL(xrGetReferenceSpaceBoundsRect, get_reference_space_bounds_rect),
+      HANDLOCO_UNSUPPORTED(xrCreateActionSpace),
+      HANDLOCO_IMPL(xrLocateSpace, locate_space),
+      HANDLOCO_IMPL(xrDestroySpace, destroy_space),
+      HANDLOCO_IMPL(xrEnumerateViewConfigurations, enumerate_view_configurations),
+      HANDLOCO_IMPL(xrGetViewConfigurationProperties, get_view_configuration_properties),
+      HANDLOCO_IMPL(xrEnumerateViewConfigurationViews, enumerate_view_configuration_views),
+      HANDLOCO_UNSUPPORTED(xrEnumerateSwapchainFormats),
+      HANDLOCO_UNSUPPORTED(xrCreateSwapchain),
+      HANDLOCO_UNSUPPORTED(xrDestroySwapchain),
+      HANDLOCO_UNSUPPORTED(xrEnumerateSwapchainImages),
+      HANDLOCO_UNSUPPORTED(xrAcquireSwapchainImage),
+      HANDLOCO_UNSUPPORTED(xrWaitSwapchainImage),
+      HANDLOCO_UNSUPPORTED(xrReleaseSwapchainImage),
+      HANDLOCO_IMPL(xrBeginSession, begin_session),
+      HANDLOCO_IMPL(xrEndSession, end_session),
+      HANDLOCO_IMPL(xrRequestExitSession, request_exit_session),
+      HANDLOCO_IMPL(xrWaitFrame, wait_frame),
+      HANDLOCO_IMPL(xrBeginFrame, begin_frame),
+      HANDLOCO_IMPL(xrEndFrame, end_frame),
+      HANDLOCO_UNSUPPORTED(xrLocateViews),
+      HANDLOCO_UNSUPPORTED(xrStringToPath),
+      HANDLOCO_UNSUPPORTED(xrPathToString),
+      HANDLOCO_UNSUPPORTED(xrCreateActionSet),
+      HANDLOCO_UNSUPPORTED(xrDestroyActionSet),
+      HANDLOCO_UNSUPPORTED(xrCreateAction),
+      HANDLOCO_UNSUPPORTED(xrDestroyAction),
+      HANDLOCO_UNSUPPORTED(xrSuggestInteractionProfileBindings),
+      HANDLOCO_UNSUPPORTED(xrAttachSessionActionSets),
+      HANDLOCO_UNSUPPORTED(xrGetCurrentInteractionProfile),
+      HANDLOCO_UNSUPPORTED(xrGetActionStateBoolean),
+      HANDLOCO_UNSUPPORTED(xrGetActionStateFloat),
+      HANDLOCO_UNSUPPORTED(xrGetActionStateVector2f),
+      HANDLOCO_UNSUPPORTED(xrGetActionStatePose),
+      HANDLOCO_UNSUPPORTED(xrSyncActions),
+      HANDLOCO_UNSUPPORTED(xrEnumerateBoundSourcesForAction),
+      HANDLOCO_UNSUPPORTED(xrGetInputSourceLocalizedName),
+      HANDLOCO_UNSUPPORTED(xrApplyHapticFeedback),
+      HANDLOCO_UNSUPPORTED(xrStopHapticFeedback),
+      // XR_EXT_hand_tracking, only once enabled.
+      HANDLOCO_EXT(xrCreateHandTrackerEXT, create_hand_tracker, XR_EXT_HAND_TRACKING_EXTENSION_NAME),
+      HANDLOCO_EXT(xrDestroyHandTrackerEXT, destroy_hand_tracker, XR_EXT_HAND_TRACKING_EXTENSION_NAME),
+      HANDLOCO_EXT(xrLocateHandJointsEXT, locate_hand_joints, XR_EXT_HAND_TRACKING_EXTENSION_NAME),
+  };
+  return table;
+}
+
+XrResult XRAPI_CALL get_instance_proc_addr_impl(XrInstance instance_handle, const char* name,
+                                                PFN_xrVoidFunction* function) {
+  if (name == nullptr || function == nullptr) return XR_ERROR_VALIDATION_FAILURE;
+  *function = nullptr;
+  Lock lock(runtime_mutex());
+  const Instance* instance = nullptr;
+  if (instance_handle != XR_NULL_HANDLE) {
+    instance = find_instance(instance_handle);
+    if (instance == nullptr) return XR_ERROR_HANDLE_INVALID;
+  }
+  for (const Entry& entry : entries()) {
+    if (entry.name != name) continue;
+    // Extension functions exist only on an instance that enabled the extension.
+    if (entry.extension != nullptr && (instance == nullptr || !instance->hand_tracking)) {
+      return XR_ERROR_FUNCTION_UNSUPPORTED;
+    }
+    *function = entry.function;
+    return XR_SUCCESS;
+  }
+  return XR_ERROR_FUNCTION_UNSUPPORTED;
+}
+
+}  // namespace
+
+XrResult XRAPI_CALL get_instance_proc_addr(XrInstance instance, const char* name, PFN_xrVoidFunction* function) {
+  return get_instance_proc_addr_impl(instance, name, function);
+}
+
+}  // namespace handloco::replay_runtime

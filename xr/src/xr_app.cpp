@@ -1,0 +1,175 @@
+// The frame loop of `handloco xr`: the OpenXR session state machine driving
+// core's Pipeline, one step per focused frame at its predicted display time.
+//
+//   IDLE -> READY (xrBeginSession) -> SYNCHRONIZED -> VISIBLE -> FOCUSED
+//   ... -> STOPPING (xrEndSession) -> IDLE -> EXITING (done)
+//   LOSS_PENDING, INSTANCE_LOSS_PENDING, *_LOST: stop, keep what was written.
+//
+// Hands are read only while FOCUSED (OpenXR gives input to the focused app
+// only); a frame outside focus is still waited, begun and ended, so the
+// runtime's compositor keeps its cadence.
+
+#include "handloco/xr/xr_app.hpp"
+
+#include <openxr/openxr_reflection.h>
+
+#include <chrono>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <thread>
+
+#include "handloco/capture_writer.hpp"
+#include "handloco/input_error.hpp"
+#include "handloco/trajectory_writer.hpp"
+#include "xr_check.hpp"
+#include "xr_hands.hpp"
+#include "xr_instance.hpp"
+#include "xr_session.hpp"
+
+namespace handloco::xr {
+namespace {
+
+struct LoopState {
+  XrSessionState state = XR_SESSION_STATE_UNKNOWN;
+  bool quit = false;
+  bool lost = false;
+};
+
+const char* state_name(XrSessionState state) {
+  switch (state) {
+#define HANDLOCO_STATE_CASE(name, value) \
+  case name:                            \
+    return #name + sizeof("XR_SESSION_STATE_") - 1;
+    XR_LIST_ENUM_XrSessionState(HANDLOCO_STATE_CASE)
+#undef HANDLOCO_STATE_CASE
+    default:
+      return "(unknown state)";
+  }
+}
+
+// Drains the event queue; begins and ends the session as its state says.
+// Returns whether any event came.
+bool handle_events(const Instance& instance, Session& session, LoopState& loop) {
+  bool any = false;
+  while (true) {
+    auto event = xr_struct<XrEventDataBuffer>(XR_TYPE_EVENT_DATA_BUFFER);
+    const XrResult result = HANDLOCO_XR_CHECK(xrPollEvent(instance.handle(), &event));
+    if (result == XR_EVENT_UNAVAILABLE) return any;
+    any = true;
+    switch (event.type) {
+      case XR_TYPE_EVENT_DATA_SESSION_STATE_CHANGED: {
+        const auto& changed = *reinterpret_cast<const XrEventDataSessionStateChanged*>(&event);
+        loop.state = changed.state;
+        // One line per transition: the lifecycle is what an operator (and the tests) check first.
+        std::cerr << "handloco xr: session " << state_name(changed.state) << '\n';
+        if (changed.state == XR_SESSION_STATE_READY) session.begin();
+        if (changed.state == XR_SESSION_STATE_STOPPING) session.end();
+        if (changed.state == XR_SESSION_STATE_EXITING) loop.quit = true;
+        if (changed.state == XR_SESSION_STATE_LOSS_PENDING) {
+          std::cerr << "handloco xr: the runtime is losing the session (LOSS_PENDING): stopping\n";
+          loop.quit = loop.lost = true;
+        }
+        break;
+      }
+      case XR_TYPE_EVENT_DATA_INSTANCE_LOSS_PENDING:
+        std::cerr << "handloco xr: the runtime is going away (INSTANCE_LOSS_PENDING): stopping\n";
+        loop.quit = loop.lost = true;
+        break;
+      case XR_TYPE_EVENT_DATA_EVENTS_LOST:
+        std::cerr << "handloco xr: the runtime dropped "
+                  << reinterpret_cast<const XrEventDataEventsLost*>(&event)->lostEventCount << " events\n";
+        break;
+      default:
+        break;  // events of extensions this app does not use
+    }
+    if (loop.quit) return any;
+  }
+}
+
+CaptureMetadata recording_metadata(const std::string& runtime) {
+  CaptureMetadata metadata;
+  metadata.source = "handloco xr (OpenXR runtime: " + runtime + ")";
+  metadata.space = "local";
+  metadata.units = "m";
+  return metadata;
+}
+
+}  // namespace
+
+XrAppResult run_xr_app(const GestureModel& model, const XrAppOptions& options) {
+  Pipeline pipeline(model, options.model.string(), options.pipeline);
+  std::error_code error;
+  std::filesystem::create_directories(options.out_dir, error);
+  if (error) throw InputError(options.out_dir.string(), 0, "cannot create output directory: " + error.message());
+  TrajectoryWriter trajectory(options.out_dir / "trajectory.csv", model.classes);
+
+  Instance instance(options.headless);
+  XrAppResult result;
+  result.runtime = instance.runtime_name();
+  std::optional<CaptureWriter> recording;
+  if (!options.record.empty()) recording.emplace(options.record, recording_metadata(result.runtime));
+
+  LoopState loop;
+  try {
+    Session session(instance);
+    HandTrackers hands(instance, session);
+    std::array<CaptureRow, 2> rows;  // by Hand; reused every frame
+    while (!loop.quit) {
+      const bool any = handle_events(instance, session, loop);
+      if (loop.quit) break;
+      if (!session.running()) {
+        // Not running yet (IDLE, waiting for READY): a real runtime takes its time.
+        if (!any) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        continue;
+      }
+      auto wait_info = xr_struct<XrFrameWaitInfo>(XR_TYPE_FRAME_WAIT_INFO);
+      auto frame_state = xr_struct<XrFrameState>(XR_TYPE_FRAME_STATE);
+      if (HANDLOCO_XR_CHECK(xrWaitFrame(session.handle(), &wait_info, &frame_state)) == XR_SESSION_LOSS_PENDING) {
+        loop.lost = true;
+        break;
+      }
+      auto begin_info = xr_struct<XrFrameBeginInfo>(XR_TYPE_FRAME_BEGIN_INFO);
+      HANDLOCO_XR_CHECK(xrBeginFrame(session.handle(), &begin_info));
+      const XrTime time = frame_state.predictedDisplayTime;
+
+      if (loop.state == XR_SESSION_STATE_FOCUSED) {
+        for (Hand hand : {Hand::Left, Hand::Right}) {
+          hands.locate(hand, session.local(), time, rows[static_cast<std::size_t>(hand)].frame);
+        }
+        const std::optional<Pose> head = session.head(time);
+        const HandFrame& left = rows[0].frame;
+        const HandFrame& right = rows[1].frame;
+        const StepResult& step = pipeline.step(&left, &right, head ? &*head : nullptr);
+        trajectory.write(time, step.hand, step);
+        ++result.frames;
+        if (recording) {
+          for (CaptureRow& row : rows) {
+            row.head = head;
+            recording->write(row);
+          }
+          recording->flush();  // a crash loses at most this frame
+        }
+      }
+
+      auto end_info = xr_struct<XrFrameEndInfo>(XR_TYPE_FRAME_END_INFO);
+      end_info.displayTime = time;
+      end_info.environmentBlendMode = XR_ENVIRONMENT_BLEND_MODE_OPAQUE;
+      end_info.layerCount = 0;  // headless: nothing to show
+      end_info.layers = nullptr;
+      HANDLOCO_XR_CHECK(xrEndFrame(session.handle(), &end_info));
+    }
+  } catch (const XrLost& lost) {
+    std::cerr << "handloco xr: " << lost.what() << ": stopping\n";
+    if (lost.result() == XR_ERROR_INSTANCE_LOST) instance.mark_lost();
+    loop.lost = true;
+  }
+
+  // Outputs up to the end (or the loss) are kept.
+  result.session_lost = loop.lost;
+  trajectory.commit();
+  if (recording) recording->commit();
+  return result;
+}
+
+}  // namespace handloco::xr

@@ -1,0 +1,98 @@
+#include "xr_instance.hpp"
+
+#include <cstring>
+#include <iostream>
+#include <stdexcept>
+#include <string_view>
+#include <vector>
+
+#include "xr_check.hpp"
+
+namespace handloco::xr {
+namespace {
+
+std::vector<std::string> runtime_extensions() {
+  uint32_t count = 0;
+  HANDLOCO_XR_CHECK(xrEnumerateInstanceExtensionProperties(nullptr, 0, &count, nullptr));
+  std::vector<XrExtensionProperties> properties(count, xr_struct<XrExtensionProperties>(XR_TYPE_EXTENSION_PROPERTIES));
+  HANDLOCO_XR_CHECK(xrEnumerateInstanceExtensionProperties(nullptr, count, &count, properties.data()));
+  std::vector<std::string> names;
+  for (uint32_t i = 0; i < count; ++i) names.emplace_back(properties[i].extensionName);
+  return names;
+}
+
+bool has(const std::vector<std::string>& names, std::string_view name) {
+  for (const auto& n : names) {
+    if (n == name) return true;
+  }
+  return false;
+}
+
+template <typename Pfn>
+Pfn function(XrInstance instance, const char* name) {
+  PFN_xrVoidFunction f = nullptr;
+  HANDLOCO_XR_CHECK(xrGetInstanceProcAddr(instance, name, &f));
+  if (f == nullptr) throw std::runtime_error(std::string("xrGetInstanceProcAddr returned no ") + name);
+  return reinterpret_cast<Pfn>(f);
+}
+
+}  // namespace
+
+Instance::Instance(bool headless_requested) {
+  const std::vector<std::string> available = runtime_extensions();
+  if (!has(available, XR_EXT_HAND_TRACKING_EXTENSION_NAME)) {
+    throw std::runtime_error("the active OpenXR runtime does not offer XR_EXT_hand_tracking: handloco xr steers "
+                             "with the hands and cannot run without hand tracking");
+  }
+  // This build has no graphics binding (the Vulkan swapchain path is not in
+  // yet), so a session is always headless; say so when it was not asked for.
+  if (!has(available, XR_MND_HEADLESS_EXTENSION_NAME)) {
+    throw std::runtime_error("the active OpenXR runtime does not offer XR_MND_headless, and this build of "
+                             "handloco xr has no graphics binding yet: it cannot open a session");
+  }
+  if (!headless_requested) {
+    std::cerr << "handloco xr: no graphics path in this build: running headless (XR_MND_headless)\n";
+  }
+  std::vector<const char*> extensions = {XR_EXT_HAND_TRACKING_EXTENSION_NAME, XR_MND_HEADLESS_EXTENSION_NAME};
+
+  auto info = xr_struct<XrInstanceCreateInfo>(XR_TYPE_INSTANCE_CREATE_INFO);
+  std::strncpy(info.applicationInfo.applicationName, "handloco", XR_MAX_APPLICATION_NAME_SIZE - 1);
+  info.applicationInfo.applicationVersion = 1;
+  std::strncpy(info.applicationInfo.engineName, "handloco", XR_MAX_ENGINE_NAME_SIZE - 1);
+  info.applicationInfo.engineVersion = 1;
+  info.applicationInfo.apiVersion = XR_MAKE_VERSION(1, 0, 0);
+  info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
+  info.enabledExtensionNames = extensions.data();
+  HANDLOCO_XR_CHECK(xrCreateInstance(&info, &instance_));
+
+  try {
+    auto properties = xr_struct<XrInstanceProperties>(XR_TYPE_INSTANCE_PROPERTIES);
+    HANDLOCO_XR_CHECK(xrGetInstanceProperties(instance_, &properties));
+    runtime_name_ = properties.runtimeName;
+
+    auto system_info = xr_struct<XrSystemGetInfo>(XR_TYPE_SYSTEM_GET_INFO);
+    system_info.formFactor = XR_FORM_FACTOR_HEAD_MOUNTED_DISPLAY;
+    HANDLOCO_XR_CHECK(xrGetSystem(instance_, &system_info, &system_));
+
+    auto hand_properties = xr_struct<XrSystemHandTrackingPropertiesEXT>(XR_TYPE_SYSTEM_HAND_TRACKING_PROPERTIES_EXT);
+    auto system_properties = xr_struct<XrSystemProperties>(XR_TYPE_SYSTEM_PROPERTIES, &hand_properties);
+    HANDLOCO_XR_CHECK(xrGetSystemProperties(instance_, system_, &system_properties));
+    if (hand_properties.supportsHandTracking != XR_TRUE) {
+      throw std::runtime_error("the OpenXR system '" + std::string(system_properties.systemName) + "' of runtime '" +
+                               runtime_name_ + "' does not support hand tracking: handloco xr cannot run");
+    }
+    hands_.create = function<PFN_xrCreateHandTrackerEXT>(instance_, "xrCreateHandTrackerEXT");
+    hands_.destroy = function<PFN_xrDestroyHandTrackerEXT>(instance_, "xrDestroyHandTrackerEXT");
+    hands_.locate = function<PFN_xrLocateHandJointsEXT>(instance_, "xrLocateHandJointsEXT");
+  } catch (...) {
+    xrDestroyInstance(instance_);
+    throw;
+  }
+}
+
+Instance::~Instance() {
+  // A lost instance must still be destroyed (the spec: the app destroys it).
+  if (instance_ != XR_NULL_HANDLE) xrDestroyInstance(instance_);
+}
+
+}  // namespace handloco::xr

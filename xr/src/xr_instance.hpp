@@ -1,0 +1,42 @@
+#pragma once
+// The XrInstance and its HMD system, with XR_EXT_hand_tracking required and
+// XR_MND_headless when asked for (or when the app has no graphics to offer).
+
+#include <openxr/openxr.h>
+
+#include <string>
+
+namespace handloco::xr {
+
+struct HandTrackingFunctions {
+  PFN_xrCreateHandTrackerEXT create = nullptr;
+  PFN_xrDestroyHandTrackerEXT destroy = nullptr;
+  PFN_xrLocateHandJointsEXT locate = nullptr;
+};
+
+class Instance {
+ public:
+  // Throws XrError for a failed call, std::runtime_error for a runtime
+  // without hand tracking (or, without `headless`, without a graphics path).
+  explicit Instance(bool headless_requested);
+  ~Instance();
+  Instance(const Instance&) = delete;
+  Instance& operator=(const Instance&) = delete;
+
+  XrInstance handle() const { return instance_; }
+  XrSystemId system() const { return system_; }
+  const std::string& runtime_name() const { return runtime_name_; }
+  const HandTrackingFunctions& hands() const { return hands_; }
+  // Called after XR_ERROR_INSTANCE_LOST: nothing may be destroyed through it.
+  void mark_lost() { lost_ = true; }
+  bool lost() const { return lost_; }
+
+ private:
+  XrInstance instance_ = XR_NULL_HANDLE;
+  XrSystemId system_ = XR_NULL_SYSTEM_ID;
+  std::string runtime_name_;
+  HandTrackingFunctions hands_;
+  bool lost_ = false;
+};
+
+}  // namespace handloco::xr

@@ -12,6 +12,7 @@ option(HANDLOCO_BUILD_TESTS "Build the test suite" ON)
 option(HANDLOCO_BUILD_BENCH "Build bench/ (Google Benchmark)" OFF)
 option(HANDLOCO_WERROR "Treat warnings as errors (CI turns this on)" OFF)
 option(HANDLOCO_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(HANDLOCO_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; needs HANDLOCO_WITH_RENDER for the cloud loaders)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(HandlocoWarnings)
@@ -19,6 +20,17 @@ include(GNUInstallDirs)
 
 if(HANDLOCO_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(HANDLOCO_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HANDLOCO_FUZZ needs clang (libFuzzer): configure with the `fuzz` preset")
+  endif()
+  if(NOT HANDLOCO_WITH_RENDER)
+    message(FATAL_ERROR "HANDLOCO_FUZZ needs HANDLOCO_WITH_RENDER=ON (the PLY and PCD loaders are fuzzed too)")
+  endif()
+  # Everything the fuzzers reach is instrumented for coverage and checked by ASan + UBSan.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -52,6 +64,11 @@ endif()
 
 if(HANDLOCO_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+if(HANDLOCO_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()
 
 # --- install: the handloco command, handloco::core and its CMake package ---

@@ -22,12 +22,13 @@ struct EvalOptions {
   std::filesystem::path model;
   std::vector<std::filesystem::path> data;
   bool json = false;
+  bool salvage = false;
   std::optional<std::filesystem::path> confusion_png;
 };
 
 int run_eval(const EvalOptions& o) {
   const GestureModel model = load_model(o.model);
-  const LabelledDataset data = load_labelled_dataset(o.data, model.feature_set, model.classes);
+  const LabelledDataset data = load_labelled_dataset(o.data, model.feature_set, model.classes, o.salvage);
   if (data.frames() == 0) {
     throw InputError(o.data.front().string(), 0,
                      "no usable labelled frames to evaluate in the " + std::to_string(o.data.size()) + " file(s)");
@@ -84,6 +85,9 @@ void add_eval_command(CLI::App& app, Action& action) {
       ->option_text("FILE... REQUIRED")
       ->required()
       ->expected(1, -1);
+  cmd->add_flag("--salvage", o->salvage,
+                "a capture whose last line was cut short (an interrupted recording): use its complete rows and "
+                "drop that line (default: an error)");
   cmd->add_flag("--json", o->json,
                 "print one JSON object: accuracy, per_class, macro_avg, weighted_avg, confusion (rows true, "
                 "columns predicted), classes, frames, excluded, unlabelled, unusable");

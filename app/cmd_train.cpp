@@ -29,6 +29,7 @@ struct TrainOptions {
   std::vector<std::string> classes = default_gesture_classes();
   std::optional<std::filesystem::path> init;
   std::optional<std::filesystem::path> history_dir;
+  bool salvage = false;
   TrainRecipe recipe;
   // Set when the option was given, to tell "the default" from "asked for" with --init.
   CLI::Option* feature_set_option = nullptr;
@@ -149,7 +150,7 @@ int run_train(TrainOptions& o) {
     o.classes = init->classes;
   }
 
-  const LabelledDataset data = load_labelled_dataset(o.data, o.feature_set, o.classes);
+  const LabelledDataset data = load_labelled_dataset(o.data, o.feature_set, o.classes, o.salvage);
   std::cout << "train: " << describe(data) << '\n';
   if (data.frames() == 0) {
     throw InputError(o.data.front().string(), 0,
@@ -245,6 +246,9 @@ void add_train_command(CLI::App& app, Action& action) {
       ->option_text("X (default: 1e-3)");
   cmd->add_option("--init", o->init, "fine-tune this model (same feature set and classes) instead of starting fresh")
       ->option_text("MODEL");
+  cmd->add_flag("--salvage", o->salvage,
+                "a capture whose last line was cut short (an interrupted recording): use its complete rows and "
+                "drop that line (default: an error)");
   cmd->add_option("--history", o->history_dir, "where history.csv and the plots go")
       ->option_text("DIR (default: the --out path with extension .history)");
   cmd->callback([&action, o] { action = [o] { return run_train(*o); }; });

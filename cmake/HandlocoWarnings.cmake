@@ -5,4 +5,10 @@ function(handloco_warnings target)
   if(HANDLOCO_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
+  # GCC 12 with -fsanitize and -O1 reports -Wmaybe-uninitialized inside
+  # libstdc++'s own <regex> and <functional> (GCC's manual warns that sanitizers
+  # cause false positives in flow-based warnings); the RelWithDebInfo builds keep it.
+  if(HANDLOCO_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+  endif()
 endfunction()

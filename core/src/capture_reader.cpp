@@ -73,6 +73,8 @@ bool CaptureReader::read_line() {
     return false;
   }
   ++line_number_;
+  // getline stops at end of file without a line end only when the line was cut short.
+  line_unterminated_ = in_->eof();
   if (!line_.empty() && line_.back() == '\r') line_.pop_back();  // \r\n line ends
   return true;
 }
@@ -186,6 +188,14 @@ bool CaptureReader::next(CaptureRow& row) {
       }
     }
     return false;
+  }
+  if (line_unterminated_) {
+    if (salvage_) {
+      ++dropped_rows_;
+      return false;
+    }
+    fail("the last line has no line end: the file was cut short (an interrupted recording?); "
+         "--salvage keeps every complete row before it and drops this one");
   }
   parse_row(row);
   return true;

@@ -103,12 +103,15 @@ nlohmann::json unusable_json(const std::array<std::int64_t, 4>& by_status) {
 nlohmann::json LabelledDataset::summary() const {
   nlohmann::json list = nlohmann::json::array();
   for (const auto& f : files) {
-    list.push_back({{"file", f.file},
-                    {"rows", f.rows},
-                    {"frames", per_class_json(classes, f.frames_per_class)},
-                    {"excluded", f.excluded},
-                    {"unlabelled", f.unlabelled},
-                    {"unusable", f.unusable_total()}});
+    nlohmann::json entry = {{"file", f.file},
+                            {"rows", f.rows},
+                            {"frames", per_class_json(classes, f.frames_per_class)},
+                            {"excluded", f.excluded},
+                            {"unlabelled", f.unlabelled},
+                            {"unusable", f.unusable_total()}};
+    // Only salvaged files say so: a model's metadata is otherwise unchanged.
+    if (f.dropped_cut_short > 0) entry["dropped_cut_short"] = f.dropped_cut_short;
+    list.push_back(std::move(entry));
   }
   return {{"files", list},
           {"frames", per_class_json(classes, frames_per_class())},
@@ -118,7 +121,7 @@ nlohmann::json LabelledDataset::summary() const {
 }
 
 LabelledDataset load_labelled_dataset(std::span<const std::filesystem::path> files, std::string_view feature_set,
-                                      const std::vector<std::string>& classes) {
+                                      const std::vector<std::string>& classes, bool salvage) {
   const FeatureExtractor extractor(feature_set);  // throws std::invalid_argument for an unknown set
   if (classes.empty()) throw std::invalid_argument("load_labelled_dataset: no classes");
   if (std::set<std::string>(classes.begin(), classes.end()).size() != classes.size()) {
@@ -133,6 +136,7 @@ LabelledDataset load_labelled_dataset(std::span<const std::filesystem::path> fil
 
   for (const std::filesystem::path& path : files) {
     CaptureReader reader(path);
+    reader.set_salvage(salvage);
     DatasetFileStats stats;
     stats.file = path.string();
     stats.frames_per_class.assign(classes.size(), 0);
@@ -174,6 +178,7 @@ LabelledDataset load_labelled_dataset(std::span<const std::filesystem::path> fil
                            "' needs orientations; use a model of a feature set that does not (" +
                            position_only_sets() + ")");
     }
+    stats.dropped_cut_short = reader.dropped_rows();
     data.files.push_back(std::move(stats));
   }
   data.features = Eigen::Map<const Eigen::MatrixXf>(values.data(), static_cast<Eigen::Index>(width),
@@ -200,6 +205,9 @@ std::string describe(const LabelledDataset& data) {
     }
     s += " (" + reasons + ")";
   }
+  std::int64_t cut = 0;
+  for (const DatasetFileStats& f : data.files) cut += f.dropped_cut_short;
+  if (cut > 0) s += "; salvage dropped " + std::to_string(cut) + " cut-short last line(s)";
   return s;
 }
 

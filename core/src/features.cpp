@@ -3,6 +3,7 @@
 
 #include "handloco/features.hpp"
 
+#include <array>
 #include <bit>
 #include <cmath>
 #include <stdexcept>
@@ -105,9 +106,35 @@ void write_bone(float* out, std::size_t bone, const Eigen::Vector3f& p, const Ei
   o[6] = u.w();
 }
 
+// A runtime glitch can collapse joints onto each other. Such a "hand" has
+// finger bones of (almost) no length, and its wrist-relative features could
+// read as a tight fist: it must never be classified (it would move the view).
+// The shortest real bone, a little finger's distal phalanx, is about 15 mm.
+constexpr float kMinBoneLength = 0.001f;  // m
+
+bool has_collapsed_bone(const HandFrame& frame) {
+  constexpr std::array<std::array<Joint, 4>, 5> kChains = {{
+      {Joint::ThumbMetacarpal, Joint::ThumbProximal, Joint::ThumbDistal, Joint::ThumbTip},
+      {Joint::IndexProximal, Joint::IndexIntermediate, Joint::IndexDistal, Joint::IndexTip},
+      {Joint::MiddleProximal, Joint::MiddleIntermediate, Joint::MiddleDistal, Joint::MiddleTip},
+      {Joint::RingProximal, Joint::RingIntermediate, Joint::RingDistal, Joint::RingTip},
+      {Joint::LittleProximal, Joint::LittleIntermediate, Joint::LittleDistal, Joint::LittleTip},
+  }};
+  for (const auto& chain : kChains) {
+    Eigen::Vector3f previous = frame[Joint::Wrist].position;
+    for (Joint j : chain) {
+      const Eigen::Vector3f& p = frame[j].position;
+      if ((p - previous).norm() < kMinBoneLength) return true;
+      previous = p;
+    }
+  }
+  return false;
+}
+
 FeatureStatus extract_paper168(const HandFrame& frame, float* out) {
   if (!frame.active) return FeatureStatus::HandInactive;
   if (!all_valid(frame, kPaper168Joints, kPoseValid)) return FeatureStatus::MissingJoints;
+  if (has_collapsed_bone(frame)) return FeatureStatus::NonFinite;  // no usable geometry, like a NaN
 
   // Wrist frame and mirror folded into one map, computed once per frame:
   // positions p' = S R_w^T (p - p_w) with S = diag(-1, 1, 1) for a left hand,

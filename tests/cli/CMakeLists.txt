@@ -243,3 +243,20 @@ foreach(model pose position)
     ARGS eval --model ${assets}/models/gesture-${model}.json --data ${out}/heldout.capture.csv)
   set_tests_properties(cli.shipped_${model}_model_on_heldout PROPERTIES DEPENDS cli.synth_heldout)
 endforeach()
+
+# A recording cut short (killed mid-line): an error by default, --salvage keeps every complete row.
+add_test(NAME cli.make_cut_capture COMMAND ${CMAKE_COMMAND} -DIN=${fixtures}/session.capture.csv
+  -DOUT=${out}/cut.capture.csv -P ${CMAKE_CURRENT_SOURCE_DIR}/CutLastLine.cmake)
+set_tests_properties(cli.make_cut_capture PROPERTIES FIXTURES_REQUIRED cli_fixtures FIXTURES_SETUP cut_capture)
+cli_case(replay_cut_short EXIT 1 STDERR "cut\\.capture\\.csv:[0-9]+: the last line has no line end.*--salvage"
+  ARGS replay --capture ${out}/cut.capture.csv --model ${fixtures}/model.json --out ${out}/cut_default)
+cli_case(replay_salvage EXIT 0 STDOUT "143 frames of the right hand.*--salvage dropped the cut-short last line"
+  FILES ${out}/cut_salvage/trajectory.csv ${out}/cut_salvage/summary.json
+  ARGS replay --capture ${out}/cut.capture.csv --model ${fixtures}/model.json --out ${out}/cut_salvage --salvage)
+cli_case(eval_salvage EXIT 0 STDOUT "salvage dropped 1 cut-short last line"
+  ARGS eval --model ${fixtures}/model.json --data ${out}/cut.capture.csv --salvage)
+cli_case(train_cut_short EXIT 1 STDERR "the last line has no line end"
+  ARGS train --data ${out}/cut.capture.csv --out ${out}/cut_model.json --epochs 1)
+foreach(case replay_cut_short replay_salvage eval_salvage train_cut_short)
+  set_tests_properties(cli.${case} PROPERTIES FIXTURES_REQUIRED "cli_fixtures;cut_capture")
+endforeach()

@@ -417,11 +417,49 @@ TEST(CaptureReader, AcceptsCrLfLineEnds) {
   EXPECT_EQ(rows[1].frame[Joint::LittleTip].flags, 15u);  // the last cell lost its \r
 }
 
-TEST(CaptureReader, ToleratesTrailingEmptyLinesAndMissingFinalNewline) {
+TEST(CaptureReader, ToleratesTrailingEmptyLines) {
   const std::string text = capture_text({valid_cells(1)});
   EXPECT_EQ(read_all(text + "\n").size(), 1u);
   EXPECT_EQ(read_all(text + "\r\n\n").size(), 1u);
-  EXPECT_EQ(read_all(text.substr(0, text.size() - 1)).size(), 1u);
+}
+
+// The contract ends every line with a line end and the writer always does, so
+// a last line without one was cut short — by a crash, a kill, a full disk —
+// even when what is left of it happens to parse (a number cut after a digit).
+TEST(CaptureReader, ALastLineWithoutLineEndIsACutShortRecording) {
+  const std::string text = capture_text({valid_cells(1), valid_cells(2), valid_cells(3)});
+  const std::string cut_inside_a_row = text.substr(0, text.size() - 40);
+  const std::string cut_at_the_line_end = text.substr(0, text.size() - 1);
+  for (const std::string& cut : {cut_inside_a_row, cut_at_the_line_end}) {
+    const std::string message = read_error(cut);
+    EXPECT_NE(message.find("bad.csv:5: the last line has no line end: the file was cut short"), std::string::npos)
+        << message;
+    EXPECT_NE(message.find("--salvage"), std::string::npos) << message;
+  }
+}
+
+TEST(CaptureReader, SalvageKeepsEveryCompleteRowAndCountsTheDroppedOne) {
+  const std::string text = capture_text({valid_cells(1), valid_cells(2), valid_cells(3)});
+  for (const std::size_t cut : {std::size_t{1}, std::size_t{40}, std::size_t{400}}) {
+    std::istringstream in(text.substr(0, text.size() - cut));
+    CaptureReader reader(in, "cut.csv");
+    reader.set_salvage(true);
+    std::vector<CaptureRow> rows;
+    CaptureRow row;
+    while (reader.next(row)) rows.push_back(row);
+    ASSERT_EQ(rows.size(), 2u) << "cut " << cut;
+    EXPECT_EQ(rows[1].frame.t_ns, 2);
+    EXPECT_EQ(reader.dropped_rows(), 1);
+  }
+  // A whole file salvages to itself and drops nothing.
+  std::istringstream whole(text);
+  CaptureReader reader(whole, "whole.csv");
+  reader.set_salvage(true);
+  std::size_t rows = 0;
+  CaptureRow row;
+  while (reader.next(row)) ++rows;
+  EXPECT_EQ(rows, 3u);
+  EXPECT_EQ(reader.dropped_rows(), 0);
 }
 
 TEST(CaptureReader, EmptyLineInsideTheDataIsAnError) {

@@ -624,6 +624,21 @@ TEST(FeatureStatusCodes, InactiveMissingNonFinite) {
   f = good;
   f[Joint::IndexMetacarpal].orientation.w() = nan;  // nor this
   EXPECT_EQ(fx.extract(f, out.data()), FeatureStatus::Ok);
+
+  // A collapsed bone (a runtime glitch): never classified, like a NaN.
+  f = good;
+  f[Joint::IndexTip].position = f[Joint::IndexDistal].position;
+  EXPECT_EQ(fx.extract(f, out.data()), FeatureStatus::NonFinite);
+  f = good;
+  f[Joint::ThumbMetacarpal].position = f[Joint::Wrist].position + Vector3f(0.0005f, 0.0f, 0.0f);
+  EXPECT_EQ(fx.extract(f, out.data()), FeatureStatus::NonFinite);
+  f = good;
+  for (auto& j : f.joints) j.position = good[Joint::Wrist].position;  // every joint on the wrist
+  EXPECT_EQ(fx.extract(f, out.data()), FeatureStatus::NonFinite);
+  // Denormal offsets are finite and tiny: a hand that is otherwise fine stays fine.
+  f = good;
+  f[Joint::RingTip].position.x() += 1e-40f;
+  EXPECT_EQ(fx.extract(f, out.data()), FeatureStatus::Ok);
 }
 
 // --------------------------------------------------------- per-frame cost

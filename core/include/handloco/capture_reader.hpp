@@ -37,6 +37,13 @@ class CaptureReader {
   // end of file. Throws InputError on a bad row.
   bool next(CaptureRow& row);
 
+  // A file whose last line has no line end was cut short (the writer ends
+  // every line): by default next() reports it as an error. With salvage on,
+  // next() drops that line, ends the data there, and counts it in
+  // dropped_rows(): every complete row before it is kept.
+  void set_salvage(bool salvage) { salvage_ = salvage; }
+  std::int64_t dropped_rows() const { return dropped_rows_; }
+
   const CaptureMetadata& metadata() const { return metadata_; }
   // 1-based number of the line last read (the header right after construction).
   std::int64_t line() const { return line_number_; }
@@ -59,6 +66,9 @@ class CaptureReader {
   CaptureMetadata metadata_;
   std::string line_;
   std::int64_t line_number_ = 0;
+  bool line_unterminated_ = false;  // the last line read ended at end of file, not at a line end
+  bool salvage_ = false;
+  std::int64_t dropped_rows_ = 0;
   std::array<std::string_view, kCaptureColumnCount> cells_{};
   // Per hand (index by Hand): last t_ns and its line, to reject time going backwards.
   std::array<std::int64_t, 2> last_t_ns_{};

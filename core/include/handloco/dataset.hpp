@@ -39,6 +39,8 @@ struct DatasetFileStats {
   std::vector<std::int64_t> frames_per_class;  // used frames, in class order
   std::int64_t excluded = 0;
   std::int64_t unlabelled = 0;
+  // With salvage: the cut-short last line dropped (0 or 1; capture_reader.hpp).
+  std::int64_t dropped_cut_short = 0;
   // Labelled rows whose features were not Ok, by FeatureStatus (index 0, Ok, stays 0).
   std::array<std::int64_t, 4> unusable{};
 
@@ -69,9 +71,11 @@ struct LabelledDataset {
 // file:line), a label outside `classes` and "excluded", or a positions-only
 // file under a feature set that needs orientations; std::invalid_argument for
 // an unknown feature set or an empty or duplicated class list. An empty result
-// is not an error here: callers decide.
+// is not an error here: callers decide. A file whose last line was cut short
+// is an error unless `salvage` (then its complete rows are used and the cut
+// line is counted in DatasetFileStats::dropped_cut_short).
 LabelledDataset load_labelled_dataset(std::span<const std::filesystem::path> files, std::string_view feature_set,
-                                      const std::vector<std::string>& classes);
+                                      const std::vector<std::string>& classes, bool salvage = false);
 
 // A line for people: "1234 frames (fist 400, pointing 380, unknown 454); skipped:
 // 12 excluded, 3 unlabelled, 2 unusable (missing joints 2)".

@@ -181,7 +181,9 @@ class FeatureExtractor {
   // position only) and every value is finite; otherwise the content of `out`
   // is unspecified. A set that needs orientations, given a positions-only frame,
   // reports MissingJoints. position reports NonFinite for a degenerate hand
-  // (wrist, index_proximal and little_proximal collinear, or a zero hand size).
+  // (wrist, index_proximal and little_proximal collinear, or a zero hand size);
+  // paper168 for a hand with a collapsed bone (two joints of a finger's chain,
+  // from the wrist to the tip, less than 1 mm apart).
   FeatureStatus extract(const HandFrame& frame, float* out) const;
 
   // One feature set's extraction, so that a new set is one function and one

@@ -18,11 +18,16 @@ int main() {
 
   HandFrame frame;
   frame.active = true;
-  for (JointPose& joint : frame.joints) joint.flags = location_flags::kAll;
+  // Joints 1 cm apart along -z: a hand with no collapsed bone (a hand whose
+  // joints coincide is never classified).
+  for (std::size_t j = 0; j < frame.joints.size(); ++j) {
+    frame.joints[j].flags = location_flags::kAll;
+    frame.joints[j].position.z() = -0.01f * static_cast<float>(j);
+  }
   Pipeline pipeline(model, "consumer");
   pipeline.step(frame);
   frame.t_ns = 1'000'000;
-  frame[Joint::Wrist].position.x() = 0.25f;  // the fist moves 25 cm right
+  for (JointPose& joint : frame.joints) joint.position.x() += 0.25f;  // the fist moves 25 cm right
   const StepResult& result = pipeline.step(frame);
   const bool ok = result.mode == Mode::Translation && std::abs(result.view.position.x() - 0.25) < 1e-6;
   std::printf("consumer: mode %s, view x %.3f -> %s\n", std::string(mode_name(result.mode)).c_str(),

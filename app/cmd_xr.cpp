@@ -37,6 +37,7 @@ void add_xr_command(CLI::App& app, Action& action) {
       std::cout << "xr: " << result.frames << " frames from '" << result.runtime << "' -> "
                 << (options->out_dir / "trajectory.csv").string() << '\n';
       if (!options->record.empty()) std::cout << "xr: recording -> " << options->record.string() << '\n';
+      if (result.interrupted) std::cout << "xr: ended by SIGINT/SIGTERM; every frame up to it is kept\n";
       if (result.session_lost) {
         std::cerr << "handloco xr: the session was lost before it ended; outputs hold the frames up to the loss\n";
         return kExitBadInput;

@@ -28,6 +28,7 @@ add_library(handloco_xr
   src/xr_session.cpp
   src/xr_hands.cpp
   src/xr_app.cpp
+  src/stop_signals.cpp
 )
 add_library(handloco::xr ALIAS handloco_xr)
 target_include_directories(handloco_xr PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

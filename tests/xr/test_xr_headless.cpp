@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -238,4 +239,75 @@ TEST(XrHeadless, NoRuntimeIsAClearError) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("XR_ERROR_RUNTIME_UNAVAILABLE"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("XR_RUNTIME_JSON"), std::string::npos) << r.err;
+}
+
+// --- interrupted recordings (docs/reliability.md) ---
+// The bundled 30 s demo paced in real time, interrupted 1.5 s in: nothing
+// recorded before the signal may be lost.
+namespace {
+
+struct Interrupted {
+  RunResult run;
+  fs::path record;
+};
+
+Interrupted record_and_interrupt(const std::string& name, int signal) {
+  const fs::path dir = kWork / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  Env env = xr_env(kDemo);
+  env["HANDLOCO_REPLAY_PACE"] = std::string("realtime");
+  const fs::path record = dir / "live.capture.csv";
+  RunResult r = run({kHandloco, "xr", "--headless", "--model", kModel, "--out", (dir / "out").string(), "--record",
+                     record.string()},
+                    env, dir.string(), {signal, 1500});
+  return {std::move(r), record};
+}
+
+std::size_t rows_salvaged(const fs::path& path, std::int64_t* dropped) {
+  handloco::CaptureReader reader(path);
+  reader.set_salvage(true);
+  std::size_t rows = 0;
+  handloco::CaptureRow row;
+  while (reader.next(row)) ++rows;
+  *dropped = reader.dropped_rows();
+  return rows;
+}
+
+}  // namespace
+
+TEST(XrInterrupted, SigintAndSigtermEndTheSessionAndCommitEveryFrame) {
+  for (const int signal : {SIGINT, SIGTERM}) {
+    const Interrupted i = record_and_interrupt(signal == SIGINT ? "sigint" : "sigterm", signal);
+    SCOPED_TRACE(signal == SIGINT ? "SIGINT" : "SIGTERM");
+    EXPECT_EQ(i.run.exit_code, 0) << i.run.err;
+    EXPECT_NE(i.run.err.find("interrupted: ending the session"), std::string::npos) << i.run.err;
+    EXPECT_NE(i.run.err.find("session EXITING"), std::string::npos) << i.run.err;  // ran down, not killed
+    ASSERT_TRUE(fs::exists(i.record)) << "the recording was not committed";
+    EXPECT_FALSE(fs::exists(i.record.string() + ".partial"));
+    // Committed and complete: readable without --salvage, both hands per frame,
+    // about 1.5 s of the 45 Hz demo (not the whole 30 s).
+    const auto rows = handloco::read_capture(i.record);
+    EXPECT_EQ(rows.size() % 2, 0u);
+    EXPECT_GT(rows.size(), 2u * 20);
+    EXPECT_LT(rows.size(), 2u * 45 * 10);
+    const auto trajectory = read_csv(kWork / (signal == SIGINT ? "sigint" : "sigterm") / "out/trajectory.csv");
+    EXPECT_EQ(trajectory.size(), rows.size() / 2);
+    expect_validated_clean(i.run);
+  }
+}
+
+TEST(XrInterrupted, KillNineKeepsEveryFlushedFrameInThePartialFile) {
+  const Interrupted i = record_and_interrupt("sigkill", SIGKILL);
+  EXPECT_EQ(i.run.signal, SIGKILL);
+  EXPECT_FALSE(fs::exists(i.record)) << "a killed recording must not look complete";
+  const fs::path partial = i.record.string() + ".partial";
+  ASSERT_TRUE(fs::exists(partial));
+  // The recorder flushes every frame, so the file holds whole frames (a kill
+  // in the middle of a write would leave one cut line, which --salvage drops).
+  std::int64_t dropped = 0;
+  const std::size_t rows = rows_salvaged(partial, &dropped);
+  EXPECT_LE(dropped, 1);
+  EXPECT_GT(rows, 2u * 20);
+  EXPECT_LT(rows, 2u * 45 * 10);
 }

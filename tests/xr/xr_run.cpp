@@ -3,7 +3,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
+#include <thread>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -22,7 +25,7 @@ std::string slurp(const std::string& path) {
 }  // namespace
 
 RunResult run(const std::vector<std::string>& argv, const std::map<std::string, std::optional<std::string>>& env,
-              const std::string& scratch_dir) {
+              const std::string& scratch_dir, Interrupt interrupt) {
   std::filesystem::create_directories(scratch_dir);
   const std::string out_path = scratch_dir + "/stdout.txt";
   const std::string err_path = scratch_dir + "/stderr.txt";
@@ -43,10 +46,15 @@ RunResult run(const std::vector<std::string>& argv, const std::map<std::string, 
     execv(args[0], args.data());
     _exit(127);
   }
+  if (interrupt.signal != 0) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(interrupt.after_ms));
+    kill(pid, interrupt.signal);
+  }
   int status = 0;
   waitpid(pid, &status, 0);
   RunResult result;
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  result.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
   result.out = slurp(out_path);
   result.err = slurp(err_path);
   return result;

@@ -12,12 +12,18 @@ namespace handloco::xr_test {
 
 struct RunResult {
   int exit_code = -1;  // -1: did not exit normally (signal)
+  int signal = 0;      // the signal that ended it, if one did
   std::string out;     // stdout
   std::string err;     // stderr
 };
 
 // `env`: name -> value (nullopt: unset it in the child).
+// `interrupt`: send this signal `after_ms` after the start (0: none).
+struct Interrupt {
+  int signal = 0;
+  int after_ms = 0;
+};
 RunResult run(const std::vector<std::string>& argv, const std::map<std::string, std::optional<std::string>>& env,
-              const std::string& scratch_dir);
+              const std::string& scratch_dir, Interrupt interrupt = {});
 
 }  // namespace handloco::xr_test

@@ -6,11 +6,14 @@
 // XR_ERROR_FUNCTION_UNSUPPORTED through a stub of the right signature.
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string_view>
+#include <thread>
 
 #include "runtime.hpp"
 
@@ -341,6 +344,14 @@ XrResult XRAPI_CALL wait_frame(XrSession handle, const XrFrameWaitInfo* info, Xr
   state->predictedDisplayPeriod = std::llround(1e9 / instance.rate_hz);
   state->shouldRender = session->state == XR_SESSION_STATE_VISIBLE || session->state == XR_SESSION_STATE_FOCUSED
                             ? XR_TRUE : XR_FALSE;
+  if (instance.realtime) {
+    // Frame k is due k periods after frame 0; a frame that is late is not waited for.
+    const auto now = std::chrono::steady_clock::now();
+    if (session->frame_index == 0) current_instance()->pace_origin = now;
+    const auto due = instance.pace_origin + std::chrono::nanoseconds(std::llround(
+                                                static_cast<double>(session->frame_index) * 1e9 / instance.rate_hz));
+    if (due > now) std::this_thread::sleep_for(due - now);
+  }
   ++session->frame_index;
   session->frame_waited = true;
   return XR_SUCCESS;

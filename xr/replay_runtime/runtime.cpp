@@ -4,6 +4,7 @@
 #include "runtime.hpp"
 
 #include <charconv>
+#include <string_view>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -74,7 +75,15 @@ std::unique_ptr<Instance> make_instance_from_environment() {
     fail_message("HANDLOCO_REPLAY_CAPTURE is not set: set it to the capture CSV v1 file to replay");
     return nullptr;
   }
-  auto instance = std::make_unique<Instance>(Instance{CaptureTimeline({}, {}, {}), 72.0, 0, false, false, {}, {}});
+  auto instance =
+      std::make_unique<Instance>(Instance{CaptureTimeline({}, {}, {}), 72.0, 0, false, false, {}, {}, false, {}});
+  if (const char* pace = std::getenv("HANDLOCO_REPLAY_PACE"); pace != nullptr && *pace != '\0') {
+    if (std::string_view(pace) != "realtime" && std::string_view(pace) != "virtual") {
+      fail_message(std::string("HANDLOCO_REPLAY_PACE='") + pace + "': must be realtime or virtual");
+      return nullptr;
+    }
+    instance->realtime = std::string_view(pace) == "realtime";
+  }
   if (const char* rate = std::getenv("HANDLOCO_REPLAY_RATE"); rate != nullptr && *rate != '\0') {
     double value = 0.0;
     const char* end = rate + std::strlen(rate);

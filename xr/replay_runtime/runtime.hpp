@@ -9,6 +9,7 @@
 // on a recorded row). xrWaitFrame never sleeps.
 
 #include <cstdint>
+#include <chrono>
 #include <deque>
 #include <filesystem>
 #include <memory>
@@ -53,6 +54,11 @@ struct Instance {
   bool headless = false;       // XR_MND_headless enabled
   std::deque<XrEventDataBuffer> events;
   std::unique_ptr<Session> session;
+  // HANDLOCO_REPLAY_PACE=realtime: xrWaitFrame waits for each frame's wall-clock
+  // time (a desktop session one can watch, or interrupt mid-way in a test);
+  // unset, the clock is virtual and frames come as fast as the app asks.
+  bool realtime = false;
+  std::chrono::steady_clock::time_point pace_origin{};  // wall time of frame 0
 
   XrTime frame_time(std::int64_t k) const;
   XrTime last_time() const { return timeline.last_t_ns() + time_offset; }

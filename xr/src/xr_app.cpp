@@ -25,6 +25,7 @@
 #include "xr_check.hpp"
 #include "xr_hands.hpp"
 #include "xr_instance.hpp"
+#include "stop_signals.hpp"
 #include "xr_session.hpp"
 
 namespace handloco::xr {
@@ -34,6 +35,7 @@ struct LoopState {
   XrSessionState state = XR_SESSION_STATE_UNKNOWN;
   bool quit = false;
   bool lost = false;
+  bool exit_requested = false;  // after SIGINT/SIGTERM: xrRequestExitSession was called
 };
 
 const char* state_name(XrSessionState state) {
@@ -111,6 +113,7 @@ XrAppResult run_xr_app(const GestureModel& model, const XrAppOptions& options) {
   if (!options.record.empty()) recording.emplace(options.record, recording_metadata(result.runtime));
 
   LoopState loop;
+  install_stop_signals();
   try {
     Session session(instance);
     HandTrackers hands(instance, session);
@@ -118,6 +121,16 @@ XrAppResult run_xr_app(const GestureModel& model, const XrAppOptions& options) {
     while (!loop.quit) {
       const bool any = handle_events(instance, session, loop);
       if (loop.quit) break;
+      if (stop_requested() && !loop.exit_requested) {
+        // Ctrl-C or SIGTERM: end like the runtime ending the session, so the
+        // outputs are committed (stop_signals.hpp).
+        loop.exit_requested = true;
+        result.interrupted = true;
+        std::cerr << "handloco xr: interrupted: ending the session\n";
+        if (!session.running()) break;
+        HANDLOCO_XR_CHECK(xrRequestExitSession(session.handle()));
+        continue;
+      }
       if (!session.running()) {
         // Not running yet (IDLE, waiting for READY): a real runtime takes its time.
         if (!any) std::this_thread::sleep_for(std::chrono::milliseconds(5));

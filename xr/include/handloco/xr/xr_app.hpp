@@ -27,6 +27,7 @@ struct XrAppResult {
   std::int64_t frames = 0;       // frames stepped (focused)
   std::string runtime;           // the runtime's name
   bool session_lost = false;     // the session or instance was lost (outputs kept)
+  bool interrupted = false;      // SIGINT or SIGTERM ended the session (outputs kept and committed)
 };
 
 // Runs until the session exits. Throws InputError for bad files and XrError

@@ -10,22 +10,12 @@
 #include <string>
 #include <string_view>
 
+#include "handloco/import/text_line_reader.hpp"
 #include "handloco/input_error.hpp"
 #include "handloco/plot.hpp"
 
 namespace handloco {
 namespace {
-
-std::vector<std::string_view> split(std::string_view line) {
-  std::vector<std::string_view> fields;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    fields.push_back(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
-    if (comma == std::string_view::npos) return fields;
-    start = comma + 1;
-  }
-}
 
 template <typename T>
 T parse_number(std::string_view text, const std::string& file, std::int64_t line, std::string_view column) {
@@ -79,7 +69,8 @@ std::vector<TrajectorySample> read_trajectory(const std::filesystem::path& path)
   if (!in) throw InputError(file, 0, "cannot open the trajectory");
   std::string line;
   if (!std::getline(in, line)) throw InputError(file, 1, "empty file: expected the trajectory.csv header");
-  const std::vector<std::string_view> header = split(line);
+  std::vector<std::string_view> header(split_csv_cells(line, {}));
+  split_csv_cells(line, header);
   std::array<std::size_t, kColumns.size()> index{};
   for (std::size_t c = 0; c < kColumns.size(); ++c) {
     const auto it = std::find(header.begin(), header.end(), kColumns[c]);
@@ -87,14 +78,16 @@ std::vector<TrajectorySample> read_trajectory(const std::filesystem::path& path)
     index[c] = static_cast<std::size_t>(it - header.begin());
   }
 
+  // `header` views `line`: its names are used only above; below, only its size.
   std::vector<TrajectorySample> samples;
+  std::vector<std::string_view> fields(header.size());  // reused for every row
   std::int64_t number = 1;
   while (std::getline(in, line)) {
     ++number;
     if (line.empty()) continue;
-    const std::vector<std::string_view> fields = split(line);
-    if (fields.size() != header.size()) {
-      throw InputError(file, number, std::to_string(fields.size()) + " fields, the header has " +
+    const std::size_t count = split_csv_cells(line, fields);
+    if (count != header.size()) {
+      throw InputError(file, number, std::to_string(count) + " fields, the header has " +
                                          std::to_string(header.size()));
     }
     TrajectorySample s;

@@ -1,4 +1,10 @@
 include(GoogleTest)
+include(TestCases.cmake)  # each test's own output folder, handloco_cli_case
+# Helpers shared by the suites (tests/support): reading PNGs back.
+add_library(handloco_test_support STATIC support/png_reader.cpp)
+target_link_libraries(handloco_test_support PUBLIC handloco::core)
+target_include_directories(handloco_test_support SYSTEM PRIVATE ${HANDLOCO_STB_INCLUDE_DIR})
+handloco_warnings(handloco_test_support)
 
 # ../shared holds real recordings; tests that need it skip (with a message) when it is absent.
 get_filename_component(HANDLOCO_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
@@ -10,8 +16,7 @@ function(handloco_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     HANDLOCO_SHARED_DIR="${HANDLOCO_SHARED_DIR}"
-    HANDLOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    HANDLOCO_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    HANDLOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   handloco_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -19,8 +24,8 @@ endfunction()
 handloco_test(test_capture core/test_capture.cpp)
 handloco_test(test_layouts core/test_layouts.cpp)
 handloco_test(test_label_schedule core/test_label_schedule.cpp)
-handloco_test(test_features core/test_features.cpp)
-handloco_test(test_mlp core/test_mlp.cpp)
+handloco_test(test_features core/test_features.cpp support/allocation_counter.cpp)
+handloco_test(test_mlp core/test_mlp.cpp support/allocation_counter.cpp)
 handloco_test(test_model_file core/test_model_file.cpp)
 handloco_test(test_locomotion core/test_locomotion.cpp)
 handloco_test(test_pipeline core/test_pipeline.cpp)
@@ -43,7 +48,7 @@ handloco_test(test_synth_gestures core/test_synth_gestures.cpp)
 handloco_test(test_synth_sequence core/test_synth_sequence.cpp)
 handloco_test(test_synth_features core/test_synth_features.cpp)
 handloco_test(test_synth_realism core/test_synth_realism.cpp)
-handloco_test(test_position_features core/test_position_features.cpp)
+handloco_test(test_position_features core/test_position_features.cpp support/allocation_counter.cpp)
 handloco_test(test_import_common core/test_import_common.cpp)
 handloco_test(test_import_mediapipe core/test_import_mediapipe.cpp)
 handloco_test(test_import_handywork core/test_import_handywork.cpp)

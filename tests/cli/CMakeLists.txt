@@ -5,50 +5,40 @@ target_link_libraries(make_cli_fixtures PRIVATE handloco::core)
 target_include_directories(make_cli_fixtures PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 handloco_warnings(make_cli_fixtures)
 
-set(fixtures ${CMAKE_CURRENT_BINARY_DIR}/fixtures)
+handloco_test_output(fixtures cli.make_fixtures)
 add_test(NAME cli.make_fixtures COMMAND make_cli_fixtures ${fixtures})
 set_tests_properties(cli.make_fixtures PROPERTIES FIXTURES_SETUP cli_fixtures)
 
-set(expect ${CMAKE_CURRENT_SOURCE_DIR}/ExpectRun.cmake)
-# cli_case(name EXIT code [STDOUT regex] [STDERR regex] [FILES f...] ARGS args...)
-# Lists travel to ExpectRun.cmake joined with '|' (no path or argument here contains one).
+# cli_case(name EXIT code [STDOUT regex] [STDERR regex] [FILES f...] ARGS args...): the test
+# cli.<name> (tests/TestCases.cmake); `<out>` is its own output folder.
 function(cli_case name)
-  cmake_parse_arguments(C "" "EXIT;STDOUT;STDERR" "FILES;ARGS" ${ARGN})
-  string(REPLACE ";" "|" joined_args "${C_ARGS}")
-  string(REPLACE ";" "|" joined_files "${C_FILES}")
-  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND}
-    -DPROGRAM=$<TARGET_FILE:handloco> "-DARGS=${joined_args}" -DEXPECT_EXIT=${C_EXIT}
-    "-DEXPECT_STDOUT=${C_STDOUT}" "-DEXPECT_STDERR=${C_STDERR}" "-DEXPECT_FILES=${joined_files}"
-    -P ${expect})
-  set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED cli_fixtures)
+  handloco_cli_case(cli.${name} ${ARGN} FIXTURES cli_fixtures)
 endfunction()
 
-set(out ${CMAKE_CURRENT_BINARY_DIR}/out)
 cli_case(help EXIT 0 STDOUT "replay" ARGS --help)
 cli_case(version EXIT 0 STDOUT "handloco 0\\.1" ARGS --version)
 cli_case(replay_help EXIT 0 STDOUT "--capture.*--model.*--out.*--hand" ARGS replay --help)
 cli_case(no_subcommand EXIT 2 STDERR "subcommand" ARGS)
 cli_case(unknown_subcommand EXIT 2 STDERR "frobnicate" ARGS frobnicate)
-cli_case(replay_missing_option EXIT 2 STDERR "--capture" ARGS replay --model ${fixtures}/model.json --out ${out}/x)
+cli_case(replay_missing_option EXIT 2 STDERR "--capture" ARGS replay --model ${fixtures}/model.json --out <out>/x)
 cli_case(replay_bad_hand EXIT 2 STDERR "--hand" ARGS replay --capture ${fixtures}/session.capture.csv
-  --model ${fixtures}/model.json --out ${out}/x --hand middle)
+  --model ${fixtures}/model.json --out <out>/x --hand middle)
 cli_case(replay_missing_capture EXIT 1 STDERR "no_such\\.capture\\.csv" ARGS replay
-  --capture ${fixtures}/no_such.capture.csv --model ${fixtures}/model.json --out ${out}/missing)
+  --capture ${fixtures}/no_such.capture.csv --model ${fixtures}/model.json --out <out>/missing)
 cli_case(replay_missing_model EXIT 1 STDERR "no_such_model\\.json" ARGS replay
-  --capture ${fixtures}/session.capture.csv --model ${fixtures}/no_such_model.json --out ${out}/missing)
+  --capture ${fixtures}/session.capture.csv --model ${fixtures}/no_such_model.json --out <out>/missing)
 cli_case(replay_bad_quaternion EXIT 1 STDERR "bad_quaternion\\.capture\\.csv:[0-9]+: .*quaternion" ARGS replay
-  --capture ${fixtures}/bad_quaternion.capture.csv --model ${fixtures}/model.json --out ${out}/bad)
+  --capture ${fixtures}/bad_quaternion.capture.csv --model ${fixtures}/model.json --out <out>/bad)
 cli_case(replay_runs EXIT 0 STDOUT "144 frames of the right hand"
-  FILES ${out}/ok/trajectory.csv ${out}/ok/summary.json
-  ARGS replay --capture ${fixtures}/session.capture.csv --model ${fixtures}/model.json --out ${out}/ok)
+  FILES <out>/ok/trajectory.csv <out>/ok/summary.json
+  ARGS replay --capture ${fixtures}/session.capture.csv --model ${fixtures}/model.json --out <out>/ok)
 cli_case(replay_left_has_no_frames EXIT 1 STDERR "no frames of the left hand" ARGS replay
-  --capture ${fixtures}/session.capture.csv --model ${fixtures}/model.json --out ${out}/left --hand left)
+  --capture ${fixtures}/session.capture.csv --model ${fixtures}/model.json --out <out>/left --hand left)
 
 # handloco import. Small inputs are written here at configure time; the cases
 # on the real sets in ../shared are disabled (ctest: "Not Run (Disabled)")
 # when ../shared is absent.
-set(import_in ${CMAKE_CURRENT_BINARY_DIR}/import_fixtures)
-set(import_out ${out}/import)
+set(import_in ${HANDLOCO_TEST_INPUT_ROOT}/cli_import)
 # A made-up 2-D hand (not from ../shared): landmark i at x = (i mod 5) / 10 - 0.2,
 # y = -(1 + i / 5) * 0.15, written in hundredths; the last pair is set apart
 # so that one file can spoil it.
@@ -63,40 +53,40 @@ file(WRITE ${import_in}/bad_label.csv "1${coords},0,-60e-2\n77${coords},0,-60e-2
 file(WRITE ${import_in}/short_row.csv "1${coords},0,-60e-2\n0${coords},0,-60e-2\n1,0.5,0.5\n")
 file(WRITE ${import_in}/bad_number.csv "1${coords},0,-0.6x\n")
 cli_case(import_help EXIT 0 STDOUT "IN.*OUT.*--from.*--hand.*--aspect" ARGS import --help)
-cli_case(import_missing_from EXIT 2 STDERR "--from" ARGS import ${import_in}/two_rows.csv ${import_out}/x.capture.csv)
-cli_case(import_unknown_format EXIT 2 STDERR "--from" ARGS import --from csv ${import_in}/two_rows.csv ${import_out}/x.capture.csv)
+cli_case(import_missing_from EXIT 2 STDERR "--from" ARGS import ${import_in}/two_rows.csv <out>/x.capture.csv)
+cli_case(import_unknown_format EXIT 2 STDERR "--from" ARGS import --from csv ${import_in}/two_rows.csv <out>/x.capture.csv)
 cli_case(import_missing_out EXIT 2 STDERR "OUT" ARGS import --from mediapipe2d ${import_in}/two_rows.csv)
 cli_case(import_hand_not_for_handpose EXIT 2 STDERR "--hand applies to the MediaPipe formats only"
-  ARGS import --from handpose --hand left ${import_in} ${import_out}/x.capture.csv)
+  ARGS import --from handpose --hand left ${import_in} <out>/x.capture.csv)
 cli_case(import_aspect_not_for_2d EXIT 2 STDERR "--aspect applies to mediapipe-asl only"
-  ARGS import --from mediapipe2d --aspect 0.75 ${import_in}/two_rows.csv ${import_out}/x.capture.csv)
+  ARGS import --from mediapipe2d --aspect 0.75 ${import_in}/two_rows.csv <out>/x.capture.csv)
 cli_case(import_out_is_in EXIT 2 STDERR "OUT is the input file"
   ARGS import --from mediapipe2d ${import_in}/two_rows.csv ${import_in}/two_rows.csv)
 cli_case(import_missing_input EXIT 1 STDERR "no_such\\.csv: file does not exist"
-  ARGS import --from mediapipe2d ${import_in}/no_such.csv ${import_out}/x.capture.csv)
+  ARGS import --from mediapipe2d ${import_in}/no_such.csv <out>/x.capture.csv)
 cli_case(import_bad_label EXIT 1 STDERR "bad_label\\.csv:2: field 1 \\(label\\): `77` is not a label"
-  ARGS import --from mediapipe2d ${import_in}/bad_label.csv ${import_out}/bad.capture.csv)
+  ARGS import --from mediapipe2d ${import_in}/bad_label.csv <out>/bad.capture.csv)
 cli_case(import_short_row EXIT 1 STDERR "short_row\\.csv:3: row has 3 fields, expected 43"
-  ARGS import --from mediapipe2d ${import_in}/short_row.csv ${import_out}/bad.capture.csv)
+  ARGS import --from mediapipe2d ${import_in}/short_row.csv <out>/bad.capture.csv)
 cli_case(import_bad_number EXIT 1 STDERR "bad_number\\.csv:1: field 43 \\(y20\\): `-0\\.6x` is not a finite number"
-  ARGS import --from mediapipe2d ${import_in}/bad_number.csv ${import_out}/bad.capture.csv)
+  ARGS import --from mediapipe2d ${import_in}/bad_number.csv <out>/bad.capture.csv)
 cli_case(import_wrong_format_header EXIT 1 STDERR "two_rows\\.csv:1: header field 1 is `1`, expected `label`"
-  ARGS import --from mediapipe-asl ${import_in}/two_rows.csv ${import_out}/bad.capture.csv)
+  ARGS import --from mediapipe-asl ${import_in}/two_rows.csv <out>/bad.capture.csv)
 cli_case(import_two_rows EXIT 0 STDOUT "import: 2 rows \\(fist 1, pointing 1\\)"
-  FILES ${import_out}/two.capture.csv
-  ARGS import --from mediapipe2d ${import_in}/two_rows.csv ${import_out}/two.capture.csv)
+  FILES <out>/two.capture.csv
+  ARGS import --from mediapipe2d ${import_in}/two_rows.csv <out>/two.capture.csv)
 
 set(hands_dir ${HANDLOCO_SHARED_DIR}/data/hands)
 # Counts per class, counted independently of the importer (awk; see tests/core/test_import_mediapipe.cpp).
 cli_case(import_real_kazuhito EXIT 0 STDOUT "import: 4450 rows \\(fist 1572, pointing 1356, unknown 1522\\)"
-  ARGS import --from mediapipe2d ${hands_dir}/mediapipe_kazuhito00/keypoint.csv ${import_out}/kazuhito.capture.csv)
+  ARGS import --from mediapipe2d ${hands_dir}/mediapipe_kazuhito00/keypoint.csv <out>/kazuhito.capture.csv)
 cli_case(import_real_asl EXIT 0
   STDOUT "import: 10508 rows \\(excluded 2028, fist 2015, pointing 807, unknown 5658\\)"
-  ARGS import --from mediapipe-asl ${hands_dir}/mediapipe_asl_graudt/asl_landmarks_all.csv ${import_out}/asl.capture.csv)
+  ARGS import --from mediapipe-asl ${hands_dir}/mediapipe_asl_graudt/asl_landmarks_all.csv <out>/asl.capture.csv)
 cli_case(import_real_handpose EXIT 0 STDOUT "import: 14 rows \\(fist 2, pointing 2, unknown 10\\)"
-  ARGS import --from handpose ${hands_dir}/quest_handywork ${import_out}/handpose.capture.csv)
+  ARGS import --from handpose ${hands_dir}/quest_handywork <out>/handpose.capture.csv)
 cli_case(import_real_webxr_csv EXIT 0 STDOUT "import: 14 rows \\(fist 2, pointing 2, unknown 10\\)"
-  ARGS import --from webxr-csv ${hands_dir}/quest_handywork/handywork_poses_joints.csv ${import_out}/webxr.capture.csv)
+  ARGS import --from webxr-csv ${hands_dir}/quest_handywork/handywork_poses_joints.csv <out>/webxr.capture.csv)
 foreach(name kazuhito asl handpose webxr_csv)
   if(NOT EXISTS ${hands_dir})
     set_tests_properties(cli.import_real_${name} PROPERTIES DISABLED TRUE)
@@ -104,7 +94,7 @@ foreach(name kazuhito asl handpose webxr_csv)
 endforeach()
 
 # ---- train / eval (fixtures: noisy stick hands from make_cli_fixtures)
-set(trained ${out}/train)
+handloco_test_output(trained cli.train_runs)
 cli_case(train_help EXIT 0
   STDOUT "--data.*--out.*--feature-set.*--hidden.*--epochs.*--batch.*--lr.*--beta1.*--beta2.*--patience.*--val-fraction.*--seed.*--init.*--history"
   ARGS train --help)
@@ -115,33 +105,34 @@ cli_case(train_runs EXIT 0
     ${trained}/model.history/validation-confusion.png
   ARGS train --data ${fixtures}/train.capture.csv --out ${trained}/model.json --epochs 40 --seed 3)
 # The same command again: the model file must be byte-identical.
-cli_case(train_again EXIT 0 FILES ${out}/train_again/history/history.csv
-  ARGS train --data ${fixtures}/train.capture.csv --out ${out}/train_again/model.json --epochs 40 --seed 3
-    --history ${out}/train_again/history)
+cli_case(train_again EXIT 0 FILES <out>/history/history.csv
+  ARGS train --data ${fixtures}/train.capture.csv --out <out>/model.json --epochs 40 --seed 3
+    --history <out>/history)
+handloco_test_output(trained_again cli.train_again)
 set_tests_properties(cli.train_runs cli.train_again PROPERTIES FIXTURES_SETUP cli_trained)
 add_test(NAME cli.train_is_deterministic
-  COMMAND ${CMAKE_COMMAND} -E compare_files ${trained}/model.json ${out}/train_again/model.json)
+  COMMAND ${CMAKE_COMMAND} -E compare_files ${trained}/model.json ${trained_again}/model.json)
 set_tests_properties(cli.train_is_deterministic PROPERTIES FIXTURES_REQUIRED cli_trained)
 cli_case(train_fine_tunes EXIT 0 STDOUT "fine-tuning .*model\\.json.*kept epoch"
-  FILES ${out}/tuned/model.json
-  ARGS train --data ${fixtures}/heldout.capture.csv --init ${fixtures}/model.json --out ${out}/tuned/model.json --epochs 3)
+  FILES <out>/tuned/model.json
+  ARGS train --data ${fixtures}/heldout.capture.csv --init ${fixtures}/model.json --out <out>/tuned/model.json --epochs 3)
 cli_case(train_init_other_layers EXIT 1 STDERR "model\\.json: the model's hidden layers are 2"
-  ARGS train --data ${fixtures}/train.capture.csv --init ${fixtures}/model.json --hidden 128,64 --out ${out}/x/model.json)
+  ARGS train --data ${fixtures}/train.capture.csv --init ${fixtures}/model.json --hidden 128,64 --out <out>/x/model.json)
 cli_case(train_init_other_classes EXIT 1 STDERR "model\\.json: the model's classes are fist,pointing,unknown"
-  ARGS train --data ${fixtures}/train.capture.csv --init ${fixtures}/model.json --classes fist,other --out ${out}/x/model.json)
+  ARGS train --data ${fixtures}/train.capture.csv --init ${fixtures}/model.json --classes fist,other --out <out>/x/model.json)
 cli_case(train_init_other_feature_set EXIT 1 STDERR "model\\.json: the model's feature set is 'paper168'"
-  ARGS train --data ${fixtures}/train.capture.csv --init ${fixtures}/model.json --feature-set position --out ${out}/x/model.json)
+  ARGS train --data ${fixtures}/train.capture.csv --init ${fixtures}/model.json --feature-set position --out <out>/x/model.json)
 cli_case(train_bad_fraction EXIT 2 STDERR "validation fraction"
-  ARGS train --data ${fixtures}/train.capture.csv --out ${out}/x/model.json --val-fraction 1.5)
+  ARGS train --data ${fixtures}/train.capture.csv --out <out>/x/model.json --val-fraction 1.5)
 cli_case(train_bad_epochs EXIT 2 STDERR "--epochs"
-  ARGS train --data ${fixtures}/train.capture.csv --out ${out}/x/model.json --epochs many)
+  ARGS train --data ${fixtures}/train.capture.csv --out <out>/x/model.json --epochs many)
 cli_case(train_unknown_feature_set EXIT 2 STDERR "--feature-set 'hands'"
-  ARGS train --data ${fixtures}/train.capture.csv --out ${out}/x/model.json --feature-set hands)
-cli_case(train_missing_data EXIT 2 STDERR "--data" ARGS train --out ${out}/x/model.json)
+  ARGS train --data ${fixtures}/train.capture.csv --out <out>/x/model.json --feature-set hands)
+cli_case(train_missing_data EXIT 2 STDERR "--data" ARGS train --out <out>/x/model.json)
 cli_case(train_positions_only EXIT 1 STDERR "positions_only\\.capture\\.csv: .*needs orientations"
-  ARGS train --data ${fixtures}/positions_only.capture.csv --out ${out}/x/model.json)
+  ARGS train --data ${fixtures}/positions_only.capture.csv --out <out>/x/model.json)
 cli_case(train_unknown_label EXIT 1 STDERR "unknown_label\\.capture\\.csv:[0-9]+: label 'wave'"
-  ARGS train --data ${fixtures}/unknown_label.capture.csv --out ${out}/x/model.json)
+  ARGS train --data ${fixtures}/unknown_label.capture.csv --out <out>/x/model.json)
 
 # eval --json: exactly one JSON object on stdout (nlohmann sorts its keys). Keep brackets in
 # these patterns balanced: CMake does not split a list inside unbalanced [ ].
@@ -150,8 +141,8 @@ cli_case(eval_json EXIT 0
   ARGS eval --model ${fixtures}/model.json --data ${fixtures}/heldout.capture.csv --json)
 cli_case(eval_trained EXIT 0
   STDOUT "180 frames .*4 excluded.*precision +recall +f1 +support.*macro avg.*weighted avg.*accuracy.*rows: true class, columns: predicted"
-  FILES ${out}/eval/confusion.png
-  ARGS eval --model ${trained}/model.json --data ${fixtures}/train.capture.csv --confusion-png ${out}/eval/confusion.png)
+  FILES <out>/eval/confusion.png
+  ARGS eval --model ${trained}/model.json --data ${fixtures}/train.capture.csv --confusion-png <out>/eval/confusion.png)
 set_tests_properties(cli.eval_trained PROPERTIES FIXTURES_REQUIRED "cli_fixtures;cli_trained")
 cli_case(eval_positions_only EXIT 1 STDERR "positions_only\\.capture\\.csv: .*needs orientations"
   ARGS eval --model ${fixtures}/model.json --data ${fixtures}/positions_only.capture.csv)
@@ -167,7 +158,7 @@ add_executable(make_comfort_fixtures make_comfort_fixtures.cpp)
 target_link_libraries(make_comfort_fixtures PRIVATE handloco::core)
 target_include_directories(make_comfort_fixtures PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 handloco_warnings(make_comfort_fixtures)
-set(comfort ${fixtures}/comfort)
+handloco_test_output(comfort cli.make_comfort_fixtures)
 add_test(NAME cli.make_comfort_fixtures COMMAND make_comfort_fixtures ${comfort})
 set_tests_properties(cli.make_comfort_fixtures PROPERTIES FIXTURES_SETUP cli_fixtures)
 cli_case(config_help EXIT 0 STDOUT "--print-defaults.*--check" ARGS config --help)
@@ -182,81 +173,85 @@ cli_case(config_check_out_of_range EXIT 1 STDERR "out_of_range\\.json:3: gesture
 cli_case(config_check_missing EXIT 1 STDERR "no_such\\.json: config file not found" ARGS config --check ${comfort}/no_such.json)
 cli_case(replay_help_stages EXIT 0 STDOUT "--config.*--hand.*either.*--rotation-axes.*--no-filter.*--no-smoothing.*--no-comfort"
   ARGS replay --help)
-cli_case(replay_with_config EXIT 0 STDOUT "frames of the right hand" FILES ${out}/config/summary.json
-  ARGS replay --capture ${fixtures}/session.capture.csv --model ${fixtures}/model.json --out ${out}/config
+cli_case(replay_with_config EXIT 0 STDOUT "frames of the right hand" FILES <out>/config/summary.json
+  ARGS replay --capture ${fixtures}/session.capture.csv --model ${fixtures}/model.json --out <out>/config
   --config ${comfort}/slow.json)
 cli_case(replay_bad_config EXIT 1 STDERR "bad_key\\.json:3: comfort\\.max_speed" ARGS replay
-  --capture ${fixtures}/session.capture.csv --model ${fixtures}/model.json --out ${out}/bad_config
+  --capture ${fixtures}/session.capture.csv --model ${fixtures}/model.json --out <out>/bad_config
   --config ${comfort}/bad_key.json)
-cli_case(replay_either EXIT 0 STDOUT "144 frames of either hand" FILES ${out}/either/summary.json
-  ARGS replay --capture ${comfort}/two_hands.capture.csv --model ${fixtures}/model.json --out ${out}/either --hand either)
+cli_case(replay_either EXIT 0 STDOUT "144 frames of either hand" FILES <out>/either/summary.json
+  ARGS replay --capture ${comfort}/two_hands.capture.csv --model ${fixtures}/model.json --out <out>/either --hand either)
 cli_case(replay_bad_hand_choice EXIT 2 STDERR "--hand" ARGS replay --capture ${comfort}/two_hands.capture.csv
-  --model ${fixtures}/model.json --out ${out}/x --hand both)
-cli_case(replay_sequences EXIT 0 STDOUT "frames of the right hand" FILES ${out}/sequences/summary.json
-  ARGS replay --capture ${comfort}/sequences.capture.csv --model ${fixtures}/model.json --out ${out}/sequences
+  --model ${fixtures}/model.json --out <out>/x --hand both)
+cli_case(replay_sequences EXIT 0 STDOUT "frames of the right hand" FILES <out>/sequences/summary.json
+  ARGS replay --capture ${comfort}/sequences.capture.csv --model ${fixtures}/model.json --out <out>/sequences
   --config ${comfort}/hand_built.json)
-cli_case(replay_sequences_bare EXIT 0 STDOUT "frames of the right hand" FILES ${out}/sequences_bare/summary.json
-  ARGS replay --capture ${comfort}/sequences.capture.csv --model ${fixtures}/model.json --out ${out}/sequences_bare
+cli_case(replay_sequences_bare EXIT 0 STDOUT "frames of the right hand" FILES <out>/sequences_bare/summary.json
+  ARGS replay --capture ${comfort}/sequences.capture.csv --model ${fixtures}/model.json --out <out>/sequences_bare
   --no-filter --no-smoothing --no-comfort)
-cli_case(replay_yaw_world EXIT 0 STDOUT "frames of the right hand" FILES ${out}/yaw/summary.json
-  ARGS replay --capture ${comfort}/dropout.capture.csv --model ${fixtures}/model.json --out ${out}/yaw
+cli_case(replay_yaw_world EXIT 0 STDOUT "frames of the right hand" FILES <out>/yaw/summary.json
+  ARGS replay --capture ${comfort}/dropout.capture.csv --model ${fixtures}/model.json --out <out>/yaw
   --rotation-axes yaw --direction world)
 # A positions-only source trains and evaluates under a feature set that needs no orientations.
 cli_case(train_position_set_on_positions_only EXIT 0 STDOUT "feature set position.*kept epoch"
-  FILES ${out}/position/model.json
-  ARGS train --data ${fixtures}/positions_only.capture.csv --feature-set position --out ${out}/position/model.json --epochs 5)
+  FILES <out>/model.json
+  ARGS train --data ${fixtures}/positions_only.capture.csv --feature-set position --out <out>/model.json --epochs 5)
+handloco_test_output(position_model cli.train_position_set_on_positions_only)
 cli_case(eval_position_model EXIT 0 STDOUT "feature set position.*accuracy"
-  ARGS eval --model ${out}/position/model.json --data ${fixtures}/positions_only.capture.csv)
+  ARGS eval --model ${position_model}/model.json --data ${fixtures}/positions_only.capture.csv)
 set_tests_properties(cli.train_position_set_on_positions_only PROPERTIES FIXTURES_SETUP cli_position_model)
 set_tests_properties(cli.eval_position_model PROPERTIES FIXTURES_REQUIRED "cli_fixtures;cli_position_model")
 cli_case(tune_filter_help EXIT 0 STDOUT "--capture.*--model.*--config.*--hand.*--out" ARGS tune-filter --help)
-cli_case(tune_filter_runs EXIT 0 STDOUT "raw argmax:.*configured:.*settings meet the targets.*best:" FILES ${out}/trials.csv
-  ARGS tune-filter --capture ${comfort}/sequences.capture.csv --model ${fixtures}/model.json --out ${out}/trials.csv)
+cli_case(tune_filter_runs EXIT 0 STDOUT "raw argmax:.*configured:.*settings meet the targets.*best:" FILES <out>/trials.csv
+  ARGS tune-filter --capture ${comfort}/sequences.capture.csv --model ${fixtures}/model.json --out <out>/trials.csv)
 cli_case(tune_filter_no_frames EXIT 1 STDERR "no frames of the left hand"
   ARGS tune-filter --capture ${comfort}/sequences.capture.csv --model ${fixtures}/model.json --hand left)
 
 # handloco synth: frames, sequences with events, and its errors.
 cli_case(synth_help EXIT 0 STDOUT "--frames.*--sequence.*--demo.*hard negative" ARGS synth --help)
 cli_case(synth_frames EXIT 0 STDOUT "synth: 400 rows \\(excluded [0-9]+, fist [0-9]+, pointing [0-9]+, unknown [0-9]+\\)"
-  FILES ${out}/synth-frames.capture.csv ARGS synth --frames 200 --seed 3 --out ${out}/synth-frames.capture.csv)
+  FILES <out>/synth-frames.capture.csv ARGS synth --frames 200 --seed 3 --out <out>/synth-frames.capture.csv)
 cli_case(synth_sequence_events EXIT 0 STDOUT "synth: .*rows"
-  FILES ${out}/synth-seq.capture.csv ${out}/synth-seq.events.csv
-  ARGS synth --sequence 5 --seed 4 --rate 72 --events ${out}/synth-seq.events.csv --out ${out}/synth-seq.capture.csv)
-cli_case(synth_needs_one_kind EXIT 2 STDERR "--frames|--sequence|--demo" ARGS synth --out ${out}/synth-none.csv)
-cli_case(synth_two_kinds EXIT 2 STDERR "excludes" ARGS synth --frames 10 --demo --out ${out}/synth-two.csv)
-cli_case(synth_unknown_family EXIT 2 STDERR "juggling" ARGS synth --frames 10 --families juggling --out ${out}/synth-f.csv)
-cli_case(synth_bad_rate EXIT 2 STDERR "--rate" ARGS synth --frames 10 --rate -5 --out ${out}/synth-r.csv)
+  FILES <out>/synth-seq.capture.csv <out>/synth-seq.events.csv
+  ARGS synth --sequence 5 --seed 4 --rate 72 --events <out>/synth-seq.events.csv --out <out>/synth-seq.capture.csv)
+cli_case(synth_needs_one_kind EXIT 2 STDERR "--frames|--sequence|--demo" ARGS synth --out <out>/synth-none.csv)
+cli_case(synth_two_kinds EXIT 2 STDERR "excludes" ARGS synth --frames 10 --demo --out <out>/synth-two.csv)
+cli_case(synth_unknown_family EXIT 2 STDERR "juggling" ARGS synth --frames 10 --families juggling --out <out>/synth-f.csv)
+cli_case(synth_bad_rate EXIT 2 STDERR "--rate" ARGS synth --frames 10 --rate -5 --out <out>/synth-r.csv)
 
 # replay --plot, on the fixture session and on the bundled demo with the shipped model (the demo's job).
-cli_case(replay_plot EXIT 0 STDOUT "plot -> .*trajectory\\.png" FILES ${out}/plot/trajectory.png
-  ARGS replay --capture ${fixtures}/session.capture.csv --model ${fixtures}/model.json --out ${out}/plot --plot)
+cli_case(replay_plot EXIT 0 STDOUT "plot -> .*trajectory\\.png" FILES <out>/plot/trajectory.png
+  ARGS replay --capture ${fixtures}/session.capture.csv --model ${fixtures}/model.json --out <out>/plot --plot)
 set(assets ${PROJECT_SOURCE_DIR}/assets)
 cli_case(demo_with_shipped_model EXIT 0
   STDOUT "1350 frames of the right hand.*plot -> .*trajectory\\.png"
-  FILES ${out}/demo/trajectory.csv ${out}/demo/summary.json ${out}/demo/trajectory.png
+  FILES <out>/demo/trajectory.csv <out>/demo/summary.json <out>/demo/trajectory.png
   ARGS replay --capture ${assets}/captures/demo.capture.csv --events ${assets}/captures/demo.events.csv
-       --model ${assets}/models/gesture-pose.json --out ${out}/demo --plot)
+       --model ${assets}/models/gesture-pose.json --out <out>/demo --plot)
 # The shipped models on data they never saw: a held-out synthetic set (another seed than scripts/train-models uses).
-cli_case(synth_heldout EXIT 0 FILES ${out}/heldout.capture.csv ARGS synth --frames 1500 --seed 7777 --out ${out}/heldout.capture.csv)
+cli_case(synth_heldout EXIT 0 FILES <out>/heldout.capture.csv ARGS synth --frames 1500 --seed 7777 --out <out>/heldout.capture.csv)
+set_tests_properties(cli.synth_heldout PROPERTIES FIXTURES_SETUP cli_heldout)
+handloco_test_output(heldout cli.synth_heldout)
 foreach(model pose position)
   cli_case(shipped_${model}_model_on_heldout EXIT 0 STDOUT "accuracy +(1\\.0000|0\\.99[5-9][0-9])"
-    ARGS eval --model ${assets}/models/gesture-${model}.json --data ${out}/heldout.capture.csv)
-  set_tests_properties(cli.shipped_${model}_model_on_heldout PROPERTIES DEPENDS cli.synth_heldout)
+    ARGS eval --model ${assets}/models/gesture-${model}.json --data ${heldout}/heldout.capture.csv)
+  set_tests_properties(cli.shipped_${model}_model_on_heldout PROPERTIES FIXTURES_REQUIRED "cli_fixtures;cli_heldout")
 endforeach()
 
 # A recording cut short (killed mid-line): an error by default, --salvage keeps every complete row.
+handloco_test_output(cut cli.make_cut_capture)
 add_test(NAME cli.make_cut_capture COMMAND ${CMAKE_COMMAND} -DIN=${fixtures}/session.capture.csv
-  -DOUT=${out}/cut.capture.csv -P ${CMAKE_CURRENT_SOURCE_DIR}/CutLastLine.cmake)
+  -DOUT=${cut}/cut.capture.csv -P ${CMAKE_CURRENT_SOURCE_DIR}/CutLastLine.cmake)
 set_tests_properties(cli.make_cut_capture PROPERTIES FIXTURES_REQUIRED cli_fixtures FIXTURES_SETUP cut_capture)
 cli_case(replay_cut_short EXIT 1 STDERR "cut\\.capture\\.csv:[0-9]+: the last line has no line end.*--salvage"
-  ARGS replay --capture ${out}/cut.capture.csv --model ${fixtures}/model.json --out ${out}/cut_default)
+  ARGS replay --capture ${cut}/cut.capture.csv --model ${fixtures}/model.json --out <out>/cut_default)
 cli_case(replay_salvage EXIT 0 STDOUT "143 frames of the right hand.*--salvage dropped the cut-short last line"
-  FILES ${out}/cut_salvage/trajectory.csv ${out}/cut_salvage/summary.json
-  ARGS replay --capture ${out}/cut.capture.csv --model ${fixtures}/model.json --out ${out}/cut_salvage --salvage)
+  FILES <out>/cut_salvage/trajectory.csv <out>/cut_salvage/summary.json
+  ARGS replay --capture ${cut}/cut.capture.csv --model ${fixtures}/model.json --out <out>/cut_salvage --salvage)
 cli_case(eval_salvage EXIT 0 STDOUT "salvage dropped 1 cut-short last line"
-  ARGS eval --model ${fixtures}/model.json --data ${out}/cut.capture.csv --salvage)
+  ARGS eval --model ${fixtures}/model.json --data ${cut}/cut.capture.csv --salvage)
 cli_case(train_cut_short EXIT 1 STDERR "the last line has no line end"
-  ARGS train --data ${out}/cut.capture.csv --out ${out}/cut_model.json --epochs 1)
+  ARGS train --data ${cut}/cut.capture.csv --out <out>/cut_model.json --epochs 1)
 foreach(case replay_cut_short replay_salvage eval_salvage train_cut_short)
   set_tests_properties(cli.${case} PROPERTIES FIXTURES_REQUIRED "cli_fixtures;cut_capture")
 endforeach()

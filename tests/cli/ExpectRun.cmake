@@ -1,6 +1,12 @@
 # Runs PROGRAM ARGS and checks its exit code, stdout/stderr patterns and expected files.
 string(REPLACE "|" ";" ARGS "${ARGS}")
 string(REPLACE "|" ";" EXPECT_FILES "${EXPECT_FILES}")
+# The test's own output folder starts empty: a file left by an earlier run
+# cannot pass for one this run should have written.
+if(OUT_DIR)
+  file(REMOVE_RECURSE "${OUT_DIR}")
+  file(MAKE_DIRECTORY "${OUT_DIR}")
+endif()
 execute_process(COMMAND ${PROGRAM} ${ARGS} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
 set(report "command: ${PROGRAM} ${ARGS}\nexit: ${code}\nstdout:\n${out}\nstderr:\n${err}")
 if(NOT code STREQUAL EXPECT_EXIT)

@@ -20,6 +20,7 @@
 #include "handloco/capture_reader.hpp"
 #include "handloco/capture_writer.hpp"
 #include "handloco/input_error.hpp"
+#include "support/test_output.hpp"
 
 namespace handloco {
 namespace {
@@ -32,29 +33,6 @@ using ::testing::StartsWith;
 constexpr const char* kQuestCapture = "data/hands/quest_handywork/poses.capture.csv";
 
 // ---------------------------------------------------------------- helpers
-
-// A fresh directory per test, removed afterwards.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            ("handloco_test_capture_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-             std::to_string(std::random_device{}()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
 
 std::string header_line() {
   std::string header;
@@ -258,7 +236,7 @@ TEST(CaptureColumns, Are245InContractOrder) {
 // ---------------------------------------------------------------- round trip
 
 TEST(CaptureRoundTrip, WriteThenReadGivesBackExactValues) {
-  TempDir dir;
+  const fs::path dir = handloco::test::output_dir();
   const auto path = dir / "round.capture.csv";
   const auto rows = random_rows(150);
   const auto metadata = sample_metadata();
@@ -293,7 +271,7 @@ TEST(CaptureRoundTrip, WriteThenReadGivesBackExactValues) {
 }
 
 TEST(CaptureRoundTrip, ReadAllMatchesStreaming) {
-  TempDir dir;
+  const fs::path dir = handloco::test::output_dir();
   const auto path = dir / "small.capture.csv";
   const auto rows = random_rows(5);
   write_capture(path, CaptureMetadata{}, rows);
@@ -303,7 +281,7 @@ TEST(CaptureRoundTrip, ReadAllMatchesStreaming) {
 }
 
 TEST(CaptureWriter, WritesInvalidCellsNanRadiusAndAbsentHeadEmpty) {
-  TempDir dir;
+  const fs::path dir = handloco::test::output_dir();
   const auto path = dir / "cells.capture.csv";
   CaptureRow row;
   row.frame.t_ns = 42;
@@ -391,7 +369,7 @@ TEST(CaptureQuest, RewritingTheRealFileKeepsEveryValue) {
   CaptureRow row;
   while (reader.next(row)) rows.push_back(row);
 
-  TempDir dir;
+  const fs::path dir = handloco::test::output_dir();
   const auto copy = dir / "copy.capture.csv";
   write_capture(copy, reader.metadata(), rows);
   const auto back = read_capture(copy);
@@ -539,7 +517,7 @@ TEST(CaptureReader, EqualTimesWithinAHandAreAllowed) {
 // ---------------------------------------------------------------- errors: file and metadata
 
 TEST(CaptureReaderErrors, UnopenableFileNamesTheFile) {
-  TempDir dir;
+  const fs::path dir = handloco::test::output_dir();
   const auto path = dir / "nope.capture.csv";
   try {
     CaptureReader reader(path);
@@ -774,7 +752,7 @@ TEST(CaptureReaderStreaming, PullsOnlyWhatItReads) {
 // ---------------------------------------------------------------- writer: .partial and commit
 
 TEST(CaptureWriter, WritesToPartialAndCommitRenames) {
-  TempDir dir;
+  const fs::path dir = handloco::test::output_dir();
   const auto path = dir / "rec.capture.csv";
   const auto rows = random_rows(3);
   CaptureWriter writer(path, sample_metadata());
@@ -793,7 +771,7 @@ TEST(CaptureWriter, WritesToPartialAndCommitRenames) {
 }
 
 TEST(CaptureWriter, PartialIsKeptWithItsRowsWhenNotCommitted) {
-  TempDir dir;
+  const fs::path dir = handloco::test::output_dir();
   const auto path = dir / "crash.capture.csv";
   const auto partial = CaptureWriter::partial_path_for(path);
   const auto rows = random_rows(4);
@@ -809,7 +787,7 @@ TEST(CaptureWriter, PartialIsKeptWithItsRowsWhenNotCommitted) {
 }
 
 TEST(CaptureWriter, RefusesToTruncateAnExistingPartial) {
-  TempDir dir;
+  const fs::path dir = handloco::test::output_dir();
   const auto path = dir / "again.capture.csv";
   const auto partial = CaptureWriter::partial_path_for(path);
   { std::ofstream(partial) << "rows of an earlier recording\n"; }
@@ -823,7 +801,7 @@ TEST(CaptureWriter, RefusesToTruncateAnExistingPartial) {
 }
 
 TEST(CaptureWriter, CommitReplacesAnExistingCapture) {
-  TempDir dir;
+  const fs::path dir = handloco::test::output_dir();
   const auto path = dir / "replace.capture.csv";
   write_capture(path, CaptureMetadata{}, random_rows(2));
   write_capture(path, CaptureMetadata{}, random_rows(5));
@@ -831,7 +809,7 @@ TEST(CaptureWriter, CommitReplacesAnExistingCapture) {
 }
 
 TEST(CaptureWriter, RejectsWhatTheFormatCannotCarry) {
-  TempDir dir;
+  const fs::path dir = handloco::test::output_dir();
   CaptureRow row;
   row.label = "a,b";
   CaptureWriter writer(dir / "labels.capture.csv", CaptureMetadata{});
@@ -850,7 +828,7 @@ TEST(CaptureWriter, RejectsWhatTheFormatCannotCarry) {
 }
 
 TEST(CaptureWriter, UncreatableFileNamesTheFile) {
-  TempDir dir;
+  const fs::path dir = handloco::test::output_dir();
   const auto path = dir / "no_such_dir" / "x.capture.csv";
   try {
     CaptureWriter writer(path, CaptureMetadata{});

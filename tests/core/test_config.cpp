@@ -11,16 +11,13 @@
 #include <fstream>
 
 #include "handloco/input_error.hpp"
+#include "support/test_output.hpp"
 
 namespace handloco {
 namespace {
 
-// One directory per test: ctest runs the tests of this file in parallel processes.
 std::filesystem::path write(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "handloco_test_config" /
-                   ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  std::filesystem::create_directories(dir);
-  const auto path = dir / name;
+  const auto path = test::output_dir() / name;
   std::ofstream(path) << text;
   return path;
 }

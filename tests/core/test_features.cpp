@@ -9,14 +9,12 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <limits>
-#include <new>
 #include <numbers>
 #include <random>
 #include <sstream>
@@ -25,68 +23,7 @@
 #include <vector>
 
 #include "core/shared_data.hpp"
-
-// ---------------------------------------------------- counting operator new
-// Replaced for the whole test binary; counts only while g_count_allocations is
-// set, so gtest's own allocations elsewhere are not counted.
-
-namespace {
-std::atomic<bool> g_count_allocations{false};
-std::atomic<std::size_t> g_allocations{0};
-
-void* counted_alloc(std::size_t n) {
-  if (g_count_allocations.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return std::malloc(n == 0 ? 1 : n);
-}
-void* counted_aligned_alloc(std::size_t n, std::align_val_t a) {
-  if (g_count_allocations.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  const auto align = static_cast<std::size_t>(a);
-  const std::size_t size = (n == 0 ? align : (n + align - 1) / align * align);
-  return std::aligned_alloc(align, size);
-}
-}  // namespace
-
-void* operator new(std::size_t n) {
-  if (void* p = counted_alloc(n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) {
-  if (void* p = counted_alloc(n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return counted_alloc(n); }
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return counted_alloc(n); }
-void* operator new(std::size_t n, std::align_val_t a) {
-  if (void* p = counted_aligned_alloc(n, a)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n, std::align_val_t a) {
-  if (void* p = counted_aligned_alloc(n, a)) return p;
-  throw std::bad_alloc();
-}
-void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
-  return counted_aligned_alloc(n, a);
-}
-void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
-  return counted_aligned_alloc(n, a);
-}
-// GCC, inlining these into a test's `delete`, sees free() on what operator new
-// returned and warns; here that pairing is the point.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
+#include "support/allocation_counter.hpp"
 
 namespace handloco {
 namespace {
@@ -651,22 +588,26 @@ TEST(FeatureCost, NoHeapAllocationPerCall) {
   inactive.active = false;
   Features out{};
   // The counter works: an allocation made while counting is seen.
-  g_allocations = 0;
-  g_count_allocations = true;
-  int* volatile probe = new int(1);  // volatile: the pair cannot be elided
-  delete probe;
-  g_count_allocations = false;
-  ASSERT_EQ(g_allocations.load(), 1u);
+  long probed = 0;
+  {
+    const test::AllocationCounter counter;
+    int* volatile probe = new int(1);  // volatile: the pair cannot be elided
+    delete probe;
+    probed = counter.count();
+  }
+  ASSERT_EQ(probed, 1);
 
   float sink = 0.0f;
-  g_allocations = 0;
-  g_count_allocations = true;
-  for (int i = 0; i < 1000; ++i) {
-    const HandFrame& f = i % 3 == 0 ? right : i % 3 == 1 ? left : inactive;
-    if (fx.extract(f, out.data()) == FeatureStatus::Ok) sink += out[50];
+  long allocations = 0;
+  {
+    const test::AllocationCounter counter;
+    for (int i = 0; i < 1000; ++i) {
+      const HandFrame& f = i % 3 == 0 ? right : i % 3 == 1 ? left : inactive;
+      if (fx.extract(f, out.data()) == FeatureStatus::Ok) sink += out[50];
+    }
+    allocations = counter.count();
   }
-  g_count_allocations = false;
-  EXPECT_EQ(g_allocations.load(), 0u);
+  EXPECT_EQ(allocations, 0);
   EXPECT_TRUE(std::isfinite(sink));
 }
 

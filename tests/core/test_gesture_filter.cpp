@@ -20,6 +20,7 @@
 #include "handloco/config.hpp"
 #include "handloco/pipeline.hpp"
 #include "handloco/replay.hpp"
+#include "support/test_output.hpp"
 
 namespace handloco {
 namespace {
@@ -269,12 +270,7 @@ Pose at(const Eigen::Vector3d& p) {
   return pose;
 }
 
-std::filesystem::path scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("handloco_test_gesture_filter_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path scratch(const std::string& name) { return test::output_dir(name); }
 
 struct TrajectoryRow {
   std::int64_t t_ns;

@@ -17,6 +17,7 @@
 #include "handloco/filter_sweep.hpp"
 #include "handloco/input_error.hpp"
 #include "handloco/replay.hpp"
+#include "support/test_output.hpp"
 
 namespace handloco {
 namespace {
@@ -158,9 +159,7 @@ TEST(GestureMeasurement, FilterAgainstRawOnLabelledStickHandSequences) {
   // Four sessions of 40 holds (fist, pointing, flat, hard negatives) with
   // transitions and noise, through `run_replay` with test::hand_built_config(): its
   // summary carries the filtered ("applied") and raw measures side by side.
-  const auto dir = std::filesystem::temp_directory_path() / "handloco_test_gesture_measurement";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const auto dir = test::output_dir();
   std::vector<CaptureRow> rows;
   std::int64_t offset = 0;
   for (unsigned seed = 1; seed <= 4; ++seed) {
@@ -198,9 +197,7 @@ TEST(GestureMeasurement, FilterAgainstRawOnLabelledStickHandSequences) {
 }
 
 TEST(FilterSweep, MeasuresEverySettingOnTheSameEvidence) {
-  const auto dir = std::filesystem::temp_directory_path() / "handloco_test_filter_sweep";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const auto dir = test::output_dir();
   std::vector<std::filesystem::path> captures;
   for (unsigned seed = 21; seed <= 22; ++seed) {
     test::SequenceOptions o;
@@ -240,9 +237,7 @@ TEST(FilterSweep, MeasuresEverySettingOnTheSameEvidence) {
 }
 
 TEST(FilterSweep, AnUnknownLabelIsAnErrorWithItsLine) {
-  const auto dir = std::filesystem::temp_directory_path() / "handloco_test_filter_sweep_label";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const auto dir = test::output_dir();
   test::SequenceOptions o;
   o.segments = 2;
   auto rows = test::labelled_sequence(o);

@@ -12,18 +12,12 @@
 
 #include "handloco/import/import_source.hpp"
 #include "handloco/input_error.hpp"
+#include "support/test_output.hpp"
 
 namespace handloco::test {
 
-// An empty directory named after the running test, under the build tree.
-inline std::filesystem::path scratch_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const auto dir = std::filesystem::path(HANDLOCO_BINARY_DIR) / "test_import_scratch" /
-                   (std::string(info->test_suite_name()) + "." + info->name());
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+// The running test's own (emptied) output folder.
+inline std::filesystem::path scratch_dir() { return output_dir(); }
 
 inline std::filesystem::path write_text(const std::filesystem::path& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;

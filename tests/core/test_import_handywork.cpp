@@ -197,7 +197,7 @@ TEST(ImportHandpose, MalformedFiles) {
   HandPoseFloats weight;
   weight.v[1 + 800 + 30] = std::numeric_limits<float>::infinity();
   EXPECT_THAT(handpose_error(weight), HasSubstr("right hand, weight 5 is not finite"));
-  const auto empty = test::scratch_dir();
+  const auto empty = test::output_dir("empty");  // a folder with no files at all
   EXPECT_THAT(test::input_error_of([&] { HandPoseSource source(empty); }), HasSubstr("directory has no *.handpose files"));
 }
 

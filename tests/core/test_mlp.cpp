@@ -15,82 +15,9 @@
 
 #include "handloco/mlp.hpp"
 #include "handloco/model_file.hpp"
+#include "support/allocation_counter.hpp"
 
-// ---------------------------------------------------------------- allocation counting
-// Global operator new is replaced for the whole test binary; it counts only while
-// g_counting is set. Eigen allocates with std::malloc, not operator new, so on
-// glibc (without a sanitizer, which owns malloc itself) malloc is replaced too,
-// forwarding to glibc's own allocator.
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-void note_allocation() {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-}
-
-// Counts allocations made while alive.
-class AllocationCounter {
- public:
-  AllocationCounter() {
-    g_allocations = 0;
-    g_counting = true;
-  }
-  ~AllocationCounter() { g_counting = false; }
-  AllocationCounter(const AllocationCounter&) = delete;
-  AllocationCounter& operator=(const AllocationCounter&) = delete;
-  long count() const { return g_allocations.load(); }
-};
-}  // namespace
-
-// noinline: inlined into a caller, GCC would see a new-expression's pointer
-// reach free() and warn (-Wmismatched-new-delete), which -Werror turns fatal.
-[[gnu::noinline]] void* operator new(std::size_t size) {
-  note_allocation();
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-[[gnu::noinline]] void* operator new[](std::size_t size) {
-  note_allocation();
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete[](void* p) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
-#define HANDLOCO_TEST_SANITIZED 1
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define HANDLOCO_TEST_SANITIZED 1
-#endif
-
-#if defined(__GLIBC__) && !defined(HANDLOCO_TEST_SANITIZED)
-#define HANDLOCO_TEST_COUNTS_MALLOC 1
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t count, std::size_t size);
-void* __libc_realloc(void* p, std::size_t size);
-void __libc_free(void* p);
-void* malloc(std::size_t size) noexcept {
-  note_allocation();
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t count, std::size_t size) noexcept {
-  note_allocation();
-  return __libc_calloc(count, size);
-}
-void* realloc(void* p, std::size_t size) noexcept {
-  note_allocation();
-  return __libc_realloc(p, size);
-}
-void free(void* p) noexcept { __libc_free(p); }
-}
-#endif
+using handloco::test::AllocationCounter;
 
 namespace handloco {
 namespace {
@@ -391,21 +318,21 @@ TEST(NoAllocation, CounterSeesAllocations) {
     counted = counter.count();
   }
   EXPECT_GE(counted, 2);
-#ifdef HANDLOCO_TEST_COUNTS_MALLOC
-  {
-    AllocationCounter counter;
-    Eigen::VectorXf v(1000);  // Eigen allocates with malloc
-    v.setZero();
-    counted = counter.count();
+  if (handloco::test::counts_malloc()) {
+    {
+      AllocationCounter counter;
+      Eigen::VectorXf v(1000);  // Eigen allocates with malloc
+      v.setZero();
+      counted = counter.count();
+    }
+    EXPECT_GE(counted, 1);
   }
-  EXPECT_GE(counted, 1);
-#endif
 }
 
 TEST(NoAllocation, ForwardAndPredict) {
-#ifndef HANDLOCO_TEST_COUNTS_MALLOC
-  std::cout << "note: malloc is not counted in this build (sanitizer or non-glibc); operator new is\n";
-#endif
+  if (!handloco::test::counts_malloc()) {
+    std::cout << "note: malloc is not counted in this build (sanitizer or non-glibc); operator new is\n";
+  }
   const Mlp mlp(random_layers({168, 128, 64, 3}, Activation::Softmax, 1));
   Eigen::VectorXf mean = Eigen::VectorXf::Constant(168, 0.25f);
   Eigen::VectorXf stddev = Eigen::VectorXf::Constant(168, 2.0f);

@@ -16,6 +16,7 @@
 
 #include "handloco/input_error.hpp"
 #include "handloco/model_file.hpp"
+#include "support/test_output.hpp"
 
 namespace handloco {
 namespace {
@@ -27,20 +28,7 @@ using ::testing::HasSubstr;
 // A fresh directory per test, removed afterwards.
 class ModelFileTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(info->test_suite_name()) + "_" + info->name();
-    for (char& c : name) {
-      if (c == '/') c = '_';
-    }
-    dir_ = fs::path(::testing::TempDir()) /
-           ("handloco_model_" + name + "_" + std::to_string(std::random_device{}()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
+  void SetUp() override { dir_ = test::output_dir(); }
   fs::path file(const std::string& name) const { return dir_ / name; }
 
   fs::path dir_;

@@ -16,6 +16,7 @@
 #include "handloco/pipeline.hpp"
 #include "handloco/replay.hpp"
 #include "handloco/trajectory_writer.hpp"
+#include "support/test_output.hpp"
 
 namespace handloco {
 namespace {
@@ -128,12 +129,7 @@ TEST(PipelineModel, NeedsFistPointingAndUnknownClasses) {
 
 // --- replay ---
 
-std::filesystem::path scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("handloco_test_pipeline_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path scratch(const std::string& name) { return test::output_dir(name); }
 
 CaptureRow row_of(HandFrame frame, std::string label) {
   CaptureRow row;

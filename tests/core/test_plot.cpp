@@ -13,6 +13,7 @@
 #include "handloco/input_error.hpp"
 #include "handloco/plot.hpp"
 #include "handloco/png.hpp"
+#include "support/test_output.hpp"
 
 // The decoder only lives in this test: the library writes PNGs, it never reads them.
 #define STB_IMAGE_STATIC
@@ -62,12 +63,7 @@ double mean_row(const RgbImage& image, Rgb color) {
   return n ? sum / static_cast<double>(n) : -1.0;
 }
 
-std::filesystem::path temp_dir(const std::string& name) {
-  const auto dir = std::filesystem::path(testing::TempDir()) / ("handloco_plot_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path temp_dir(const std::string& name) { return handloco::test::output_dir(name); }
 
 }  // namespace
 

@@ -9,12 +9,10 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
-#include <new>
 #include <numbers>
 #include <random>
 #include <string>
@@ -24,61 +22,7 @@
 #include "core/test_hands.hpp"
 #include "handloco/capture_reader.hpp"
 #include "handloco/features.hpp"
-
-// ---------------------------------------------------- counting operator new
-// Replaced for the whole test binary; counts only while g_count is set.
-
-namespace {
-std::atomic<bool> g_count{false};
-std::atomic<std::size_t> g_allocations{0};
-void* counted(std::size_t n) {
-  if (g_count.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return std::malloc(n == 0 ? 1 : n);
-}
-void* counted_aligned(std::size_t n, std::align_val_t a) {
-  if (g_count.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  const auto align = static_cast<std::size_t>(a);
-  return std::aligned_alloc(align, n == 0 ? align : (n + align - 1) / align * align);
-}
-}  // namespace
-
-void* operator new(std::size_t n) {
-  if (void* p = counted(n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) {
-  if (void* p = counted(n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return counted(n); }
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return counted(n); }
-void* operator new(std::size_t n, std::align_val_t a) {
-  if (void* p = counted_aligned(n, a)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n, std::align_val_t a) {
-  if (void* p = counted_aligned(n, a)) return p;
-  throw std::bad_alloc();
-}
-void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept { return counted_aligned(n, a); }
-void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
-  return counted_aligned(n, a);
-}
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
+#include "support/allocation_counter.hpp"
 
 namespace handloco {
 namespace {
@@ -411,13 +355,15 @@ TEST(PositionFeatures, NoHeapAllocationPerFrame) {
   const FeatureExtractor fx("position");
   const HandFrame hand = test_hands().back();
   Features f{};
-  g_allocations = 0;
-  g_count = true;
   int ok = 0;
-  for (int i = 0; i < 1000; ++i) ok += fx.extract(hand, f.data()) == FeatureStatus::Ok;
-  g_count = false;
+  long allocations = 0;
+  {
+    const test::AllocationCounter counter;
+    for (int i = 0; i < 1000; ++i) ok += fx.extract(hand, f.data()) == FeatureStatus::Ok;
+    allocations = counter.count();
+  }
   EXPECT_EQ(ok, 1000);
-  EXPECT_EQ(g_allocations.load(), 0u);
+  EXPECT_EQ(allocations, 0);
 }
 
 // ----------------------------------------------------- real Quest poses

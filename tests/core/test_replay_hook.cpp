@@ -10,6 +10,7 @@
 #include "core/test_hands.hpp"
 #include "handloco/capture_writer.hpp"
 #include "handloco/replay.hpp"
+#include "support/test_output.hpp"
 
 namespace handloco {
 namespace {
@@ -25,12 +26,7 @@ Pose at(Eigen::Vector3d position) {
   return p;
 }
 
-std::filesystem::path scratch(const std::string& name) {
-  const auto dir = std::filesystem::path(HANDLOCO_BINARY_DIR) / "test_replay_hook" / name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path scratch(const std::string& name) { return test::output_dir(name); }
 
 // 0.5 s of a right fist moving 10 cm along +X, then 0.5 s flat; the left hand idle and flat;
 // the head at 1.6 m on the right hand's rows only.

@@ -12,6 +12,7 @@
 #include "handloco/synth/demo.hpp"
 #include "handloco/synth/frames.hpp"
 #include "handloco/synth/sequence.hpp"
+#include "support/test_output.hpp"
 
 namespace handloco::synth {
 namespace {
@@ -172,8 +173,7 @@ std::string synth_file_text(const std::filesystem::path& path, std::uint64_t see
 }
 
 TEST(SynthDeterminism, TheSameSeedGivesIdenticalFiles) {
-  const std::filesystem::path dir = std::filesystem::path(HANDLOCO_BINARY_DIR) / "test_synth_out";
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = handloco::test::output_dir();
   for (bool sequence : {false, true}) {
     const std::string a = synth_file_text(dir / "a.capture.csv", 5, sequence);
     const std::string b = synth_file_text(dir / "b.capture.csv", 5, sequence);
@@ -185,8 +185,7 @@ TEST(SynthDeterminism, TheSameSeedGivesIdenticalFiles) {
 }
 
 TEST(SynthCapture, FilesReadBackThroughTheProjectsReader) {
-  const std::filesystem::path dir = std::filesystem::path(HANDLOCO_BINARY_DIR) / "test_synth_out";
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = handloco::test::output_dir();
   const std::filesystem::path path = dir / "read.capture.csv";
   synth_file_text(path, 3, true);
   EXPECT_FALSE(std::filesystem::exists(path.string() + ".partial"));
@@ -205,8 +204,7 @@ TEST(SynthCapture, FilesReadBackThroughTheProjectsReader) {
 }
 
 TEST(SynthCapture, AFailedGenerationLeavesNoFileBehind) {
-  const std::filesystem::path dir = std::filesystem::path(HANDLOCO_BINARY_DIR) / "test_synth_out";
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = handloco::test::output_dir();
   const std::filesystem::path path = dir / "failed.capture.csv";
   std::filesystem::remove(path);
   EXPECT_THROW(write_synth_capture(path, synth_metadata("test", {}),
@@ -267,8 +265,7 @@ TEST(Demo, TheShippedCaptureIsWhatTheGeneratorMakes) {
     if (key == "synth_rate_hz") rate = std::stod(value);
   }
   ASSERT_GT(rate, 0.0);
-  const std::filesystem::path dir = std::filesystem::path(HANDLOCO_BINARY_DIR) / "test_synth_out";
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = handloco::test::output_dir();
   const std::filesystem::path again = dir / "demo.capture.csv";
   std::filesystem::remove(again);
   const Sequence demo = demo_sequence(rate);

@@ -18,17 +18,13 @@
 #include "handloco/dataset.hpp"
 #include "handloco/input_error.hpp"
 #include "handloco/trainer.hpp"
+#include "support/test_output.hpp"
 
 using namespace handloco;
 
 namespace {
 
-std::filesystem::path temp_dir(const std::string& name) {
-  const auto dir = std::filesystem::path(testing::TempDir()) / ("handloco_trainer_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path temp_dir(const std::string& name) { return handloco::test::output_dir(name); }
 
 std::filesystem::path write_rows(const std::filesystem::path& path, const std::vector<CaptureRow>& rows) {
   CaptureMetadata metadata;

@@ -10,13 +10,14 @@
 #include "handloco/input_error.hpp"
 #include "handloco/trajectory_plot.hpp"
 #include "handloco/trajectory_writer.hpp"
+#include "support/test_output.hpp"
 
 using namespace handloco;
 
 namespace {
 
 std::filesystem::path write_text(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::path(::testing::TempDir()) / name;
+  const auto path = handloco::test::output_dir() / name;
   std::ofstream(path) << text;
   return path;
 }
@@ -70,7 +71,7 @@ TEST(TrajectoryRead, BadFilesNameTheLineAndTheProblem) {
             std::string::npos);
   const std::string bad = "0,right,fist,1,0,0,fixed,0,abc,0,0,0,0,1\n";  // view_py
   EXPECT_NE(expect_input_error(write_text("number.csv", header + "\n" + bad)).find(":2: column view_py: 'abc' is not a number"), std::string::npos);
-  EXPECT_NE(expect_input_error(std::filesystem::path(::testing::TempDir()) / "no_such.csv").find("cannot open"),
+  EXPECT_NE(expect_input_error(handloco::test::output_dir() / "no_such.csv").find("cannot open"),
             std::string::npos);
 }
 

@@ -4,6 +4,8 @@
 # `ctest --preset fuzz` is the short smoke pass CI runs; scripts/fuzz runs one
 # target for as long as asked.
 
+include(${PROJECT_SOURCE_DIR}/tests/TestCases.cmake)  # each test's own output folder
+
 set(HANDLOCO_FUZZ_SMOKE_SECONDS 20 CACHE STRING "seconds each fuzz target runs in the smoke pass")
 
 add_library(handloco_fuzz_entries STATIC fuzz_core_entries.cpp fuzz_scratch_file.cpp fuzz_cloud_entries.cpp)
@@ -20,7 +22,9 @@ foreach(entry capture_reader model_file config_file ply_loader pcd_loader)
   handloco_warnings(${target})
   # The smoke pass: seeds plus every saved crash, then new inputs for a few
   # seconds; a fresh corpus folder each run, so CI starts from the seeds alone.
-  set(corpus ${CMAKE_CURRENT_BINARY_DIR}/smoke-corpus/${entry})
+  # (in the test's own folder: libFuzzer leaves any crash input beside the corpus).
+  handloco_test_output(smoke_dir fuzz.smoke.${entry})
+  set(corpus ${smoke_dir}/corpus)
   add_test(NAME fuzz.smoke.${entry}
     COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1
       ${CMAKE_CURRENT_SOURCE_DIR}/run-smoke.sh $<TARGET_FILE:${target}> ${corpus}

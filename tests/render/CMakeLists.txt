@@ -19,20 +19,12 @@ handloco_render_test(test_fuzz_regressions_cloud ../fuzz/test_fuzz_regressions.c
 target_include_directories(test_fuzz_regressions_cloud PRIVATE ${PROJECT_SOURCE_DIR}/tests/fuzz)
 target_compile_definitions(test_fuzz_regressions_cloud PRIVATE HANDLOCO_FUZZ_CLOUD=1)
 
-# `handloco cloud` as a user meets it (ExpectRun.cmake: exit code, output patterns, files).
-set(expect ${PROJECT_SOURCE_DIR}/tests/cli/ExpectRun.cmake)
-set(out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
+# `handloco cloud` as a user meets it (tests/TestCases.cmake: exit code, output patterns,
+# files; `<out>` is the case's own output folder).
 set(scene ${PROJECT_SOURCE_DIR}/assets/scenes/warehouse.ply)
 function(cloud_cli_case name)
-  cmake_parse_arguments(C "" "EXIT;STDOUT;STDERR" "FILES;ARGS" ${ARGN})
-  string(REPLACE ";" "|" joined_args "${C_ARGS}")
-  string(REPLACE ";" "|" joined_files "${C_FILES}")
-  add_test(NAME cli.cloud_${name} COMMAND ${CMAKE_COMMAND}
-    -DPROGRAM=$<TARGET_FILE:handloco> "-DARGS=${joined_args}" -DEXPECT_EXIT=${C_EXIT}
-    "-DEXPECT_STDOUT=${C_STDOUT}" "-DEXPECT_STDERR=${C_STDERR}" "-DEXPECT_FILES=${joined_files}"
-    -P ${expect})
+  handloco_cli_case(cli.cloud_${name} ${ARGN})
 endfunction()
-file(MAKE_DIRECTORY ${out})
 cloud_cli_case(help EXIT 0 STDOUT "info.*convert.*scene" ARGS cloud --help)
 cloud_cli_case(info_help EXIT 0 STDOUT "--voxel.*--reader" ARGS cloud info --help)
 cloud_cli_case(scene_help EXIT 0 STDOUT "--out.*--seed.*--spacing" ARGS cloud scene --help)
@@ -40,22 +32,22 @@ cloud_cli_case(info_scene EXIT 0 STDOUT "format: ply binary_little_endian \\(fas
   ARGS cloud info ${scene})
 cloud_cli_case(info_scene_pcl EXIT 0 STDOUT "reader: pcl.*points: [0-9]+" ARGS cloud info ${scene} --reader pcl)
 cloud_cli_case(info_voxel EXIT 0 STDOUT "after voxel 0.1 m: [0-9]+" ARGS cloud info ${scene} --voxel 0.1)
-cloud_cli_case(info_missing EXIT 1 STDERR "no_such\\.ply: file does not exist" ARGS cloud info ${out}/no_such.ply)
+cloud_cli_case(info_missing EXIT 1 STDERR "no_such\\.ply: file does not exist" ARGS cloud info <out>/no_such.ply)
 cloud_cli_case(info_not_a_cloud EXIT 1 STDERR "CMakeLists\\.txt: neither PLY" ARGS cloud info ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
 cloud_cli_case(info_bad_voxel EXIT 2 STDERR "--voxel" ARGS cloud info ${scene} --voxel -1)
 cloud_cli_case(info_bad_reader EXIT 2 STDERR "--reader" ARGS cloud info ${scene} --reader vtk)
 cloud_cli_case(no_action EXIT 2 STDERR "subcommand" ARGS cloud)
-cloud_cli_case(convert EXIT 0 STDOUT "-> [0-9]+ points in .*small\\.ply" FILES ${out}/small.ply
-  ARGS cloud convert ${scene} ${out}/small.ply --voxel 0.05 --encoding ascii)
-cloud_cli_case(scene_small EXIT 0 STDOUT "scene: [0-9]+ points \\(seed 3\\)" FILES ${out}/tiny.ply ${out}/tiny.json
-  ARGS cloud scene --out ${out}/tiny.ply --seed 3 --bays 2 --spacing 0.05)
-cloud_cli_case(scene_bad_spacing EXIT 2 STDERR "--spacing" ARGS cloud scene --out ${out}/x.ply --spacing 1)
+cloud_cli_case(convert EXIT 0 STDOUT "-> [0-9]+ points in .*small\\.ply" FILES <out>/small.ply
+  ARGS cloud convert ${scene} <out>/small.ply --voxel 0.05 --encoding ascii)
+cloud_cli_case(scene_small EXIT 0 STDOUT "scene: [0-9]+ points \\(seed 3\\)" FILES <out>/tiny.ply <out>/tiny.json
+  ARGS cloud scene --out <out>/tiny.ply --seed 3 --bays 2 --spacing 0.05)
+cloud_cli_case(scene_bad_spacing EXIT 2 STDERR "--spacing" ARGS cloud scene --out <out>/x.ply --spacing 1)
 
 # render/'s include rule, and proof that the check can fail (planted bad files).
 set(include_check ${CMAKE_CURRENT_SOURCE_DIR}/CheckRenderIncludes.cmake)
 add_test(NAME structure.render_has_no_openxr_and_pcl_in_one_file
   COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}/render -P ${include_check})
-set(planted ${CMAKE_CURRENT_BINARY_DIR}/planted_bad_render)
+set(planted ${HANDLOCO_TEST_INPUT_ROOT}/planted_bad_render)
 file(WRITE ${planted}/openxr/src/a.cpp "#include <openxr/openxr.h>\n")
 file(WRITE ${planted}/pcl/src/point_cloud.cpp "  #  include <pcl/io/ply_io.h>\n")
 foreach(case IN ITEMS openxr pcl)
@@ -68,9 +60,8 @@ endforeach()
 # validation layer on (any message fails; no lavapipe or layer: the tests skip).
 function(handloco_vk_test name)
   handloco_test(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE handloco::vulkan)
+  target_link_libraries(${name} PRIVATE handloco::vulkan handloco_test_support)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  target_include_directories(${name} SYSTEM PRIVATE ${HANDLOCO_STB_INCLUDE_DIR})
 endfunction()
 handloco_vk_test(test_vk_camera test_vk_camera.cpp)
 handloco_vk_test(test_vk_geometry test_vk_geometry.cpp vk_test_support.cpp)
@@ -82,80 +73,79 @@ target_link_libraries(test_vk_eyes PRIVATE Vulkan::Vulkan)
 
 # `handloco render` as a user meets it, on lavapipe when it is installed.
 set(lavapipe /usr/share/vulkan/icd.d/lvp_icd.x86_64.json)
+set(render_env "")
+if(EXISTS ${lavapipe})
+  set(render_env VK_ICD_FILENAMES=${lavapipe})
+endif()
 function(render_cli_case name)
-  cmake_parse_arguments(C "" "EXIT;STDOUT;STDERR" "FILES;ARGS" ${ARGN})
-  string(REPLACE ";" "|" joined_args "${C_ARGS}")
-  string(REPLACE ";" "|" joined_files "${C_FILES}")
-  add_test(NAME cli.render_${name} COMMAND ${CMAKE_COMMAND}
-    -DPROGRAM=$<TARGET_FILE:handloco> "-DARGS=${joined_args}" -DEXPECT_EXIT=${C_EXIT}
-    "-DEXPECT_STDOUT=${C_STDOUT}" "-DEXPECT_STDERR=${C_STDERR}" "-DEXPECT_FILES=${joined_files}"
-    -P ${expect})
-  if(EXISTS ${lavapipe})
-    set_tests_properties(cli.render_${name} PROPERTIES ENVIRONMENT VK_ICD_FILENAMES=${lavapipe})
-  endif()
+  handloco_cli_case(cli.render_${name} ${ARGN} ENVIRONMENT ${render_env})
 endfunction()
 set(view 0,1.6,-3,0,0,0,1)
 render_cli_case(help EXIT 0 STDOUT "--cloud.*--view.*--out.*--size.*--path.*--edl.*--stereo" ARGS render --help)
-render_cli_case(compute EXIT 0 STDOUT "render: [0-9]+ points on .*path compute, 64x48, batches drawn [0-9]+/[0-9]+" FILES ${out}/render.png
-  ARGS render --cloud ${scene} --voxel 0.1 --view ${view} --size 64x48 --out ${out}/render.png)
-render_cli_case(points_stereo_edl EXIT 0 STDOUT "path points, 64x48 x2 \\(stereo" FILES ${out}/render_stereo.png
+render_cli_case(compute EXIT 0 STDOUT "render: [0-9]+ points on .*path compute, 64x48, batches drawn [0-9]+/[0-9]+" FILES <out>/render.png
+  ARGS render --cloud ${scene} --voxel 0.1 --view ${view} --size 64x48 --out <out>/render.png)
+render_cli_case(points_stereo_edl EXIT 0 STDOUT "path points, 64x48 x2 \\(stereo" FILES <out>/render_stereo.png
   ARGS render --cloud ${scene} --voxel 0.1 --view ${view} --size 64x48 --path points --stereo --edl --vignette 0.5
-  --out ${out}/render_stereo.png)
-render_cli_case(view_six_numbers EXIT 2 STDERR "--view.*7 comma-separated numbers" ARGS render --cloud ${scene} --view 0,1,2,0,0,0 --out ${out}/x.png)
+  --out <out>/render_stereo.png)
+render_cli_case(view_six_numbers EXIT 2 STDERR "--view.*7 comma-separated numbers" ARGS render --cloud ${scene} --view 0,1,2,0,0,0 --out <out>/x.png)
 render_cli_case(view_not_a_number EXIT 2 STDERR "--view.*'abc' is not a finite number"
-  ARGS render --cloud ${scene} --view 0,1,abc,0,0,0,1 --out ${out}/x.png)
-render_cli_case(view_zero_quaternion EXIT 2 STDERR "--view.*quaternion.*is zero" ARGS render --cloud ${scene} --view 0,1,2,0,0,0,0 --out ${out}/x.png)
-render_cli_case(missing_cloud EXIT 1 STDERR "no_such\\.ply: file does not exist" ARGS render --cloud ${out}/no_such.ply --view ${view} --out ${out}/x.png)
-render_cli_case(bad_size EXIT 2 STDERR "--size.*WxH" ARGS render --cloud ${scene} --view ${view} --size 64by48 --out ${out}/x.png)
-render_cli_case(tiny_size EXIT 2 STDERR "--size.*16\\.\\.8192" ARGS render --cloud ${scene} --view ${view} --size 8x8 --out ${out}/x.png)
-render_cli_case(bad_path EXIT 2 STDERR "--path" ARGS render --cloud ${scene} --view ${view} --path raytrace --out ${out}/x.png)
-render_cli_case(no_view EXIT 2 STDERR "--view is required" ARGS render --cloud ${scene} --out ${out}/x.png)
+  ARGS render --cloud ${scene} --view 0,1,abc,0,0,0,1 --out <out>/x.png)
+render_cli_case(view_zero_quaternion EXIT 2 STDERR "--view.*quaternion.*is zero" ARGS render --cloud ${scene} --view 0,1,2,0,0,0,0 --out <out>/x.png)
+render_cli_case(missing_cloud EXIT 1 STDERR "no_such\\.ply: file does not exist" ARGS render --cloud <out>/no_such.ply --view ${view} --out <out>/x.png)
+render_cli_case(bad_size EXIT 2 STDERR "--size.*WxH" ARGS render --cloud ${scene} --view ${view} --size 64by48 --out <out>/x.png)
+render_cli_case(tiny_size EXIT 2 STDERR "--size.*16\\.\\.8192" ARGS render --cloud ${scene} --view ${view} --size 8x8 --out <out>/x.png)
+render_cli_case(bad_path EXIT 2 STDERR "--path" ARGS render --cloud ${scene} --view ${view} --path raytrace --out <out>/x.png)
+render_cli_case(no_view EXIT 2 STDERR "--view is required" ARGS render --cloud ${scene} --out <out>/x.png)
 
 # `handloco replay --render`: frames along a synthesized 3 s session (270 steps of the right
 # hand) on a coarse warehouse, and the flags' error cases.
-set(replay_capture ${out}/replay_render.capture.csv)
-set(replay_frames ${out}/replay_frames)
+handloco_test_output(replay_capture_dir cli.render_replay_capture)
+set(replay_capture ${replay_capture_dir}/replay_render.capture.csv)
 set(replay_model ${PROJECT_SOURCE_DIR}/assets/models/gesture-pose.json)
-add_test(NAME cli.render_replay_setup COMMAND ${CMAKE_COMMAND} -E rm -rf ${replay_frames})
-add_test(NAME cli.render_replay_capture COMMAND handloco synth --sequence 3 --seed 5 --out ${replay_capture})
-set_tests_properties(cli.render_replay_setup cli.render_replay_capture PROPERTIES FIXTURES_SETUP render_replay)
-set(replay_args replay --capture ${replay_capture} --model ${replay_model} --out ${out}/replay_render)
+handloco_cli_case(cli.render_replay_capture EXIT 0 FILES ${replay_capture}
+  ARGS synth --sequence 3 --seed 5 --out ${replay_capture})
+set_tests_properties(cli.render_replay_capture PROPERTIES FIXTURES_SETUP render_replay)
+# Each case replays into its own folder (`<out>`, tests/TestCases.cmake).
+set(replay_args replay --capture ${replay_capture} --model ${replay_model} --out <out>/replay)
 function(replay_render_case name)
-  render_cli_case(${name} ${ARGN})
-  set_tests_properties(cli.render_${name} PROPERTIES FIXTURES_REQUIRED render_replay)
+  render_cli_case(${name} ${ARGN} FIXTURES render_replay)
 endfunction()
 replay_render_case(replay_frames EXIT 0
-  STDOUT "270 frames of the right hand.*rendered 14 frames \\(every 20, 96x64, [0-9]+ points.*replay_frames"
-  FILES ${replay_frames}/frame_000000.png ${replay_frames}/frame_000260.png ${out}/replay_render/trajectory.csv
-  ARGS ${replay_args} --render ${replay_frames} --every 20 --size 96x64 --cloud ${scene} --voxel 0.1)
+  STDOUT "270 frames of the right hand.*rendered 14 frames \\(every 20, 96x64, [0-9]+ points.*frames"
+  FILES <out>/frames/frame_000000.png <out>/frames/frame_000260.png <out>/replay/trajectory.csv
+  ARGS ${replay_args} --render <out>/frames --every 20 --size 96x64 --cloud ${scene} --voxel 0.1)
 set_tests_properties(cli.render_replay_frames PROPERTIES FIXTURES_SETUP render_replay_frames)
+handloco_test_output(replay_frames cli.render_replay_frames)
 # Steps 0, 20, ..., 260 and no others.
-add_test(NAME cli.render_replay_frame_count COMMAND ${CMAKE_COMMAND} -DDIR=${replay_frames} -DGLOB=frame_*.png -DCOUNT=14
+add_test(NAME cli.render_replay_frame_count COMMAND ${CMAKE_COMMAND} -DDIR=${replay_frames}/frames -DGLOB=frame_*.png -DCOUNT=14
   -P ${CMAKE_CURRENT_SOURCE_DIR}/CountFiles.cmake)
 set_tests_properties(cli.render_replay_frame_count PROPERTIES FIXTURES_REQUIRED render_replay_frames)
-replay_render_case(replay_bad_every EXIT 2 STDERR "--every" ARGS ${replay_args} --render ${out}/x --every 0)
-replay_render_case(replay_every_not_a_number EXIT 2 STDERR "--every" ARGS ${replay_args} --render ${out}/x --every often)
-replay_render_case(replay_bad_size EXIT 2 STDERR "--size.*WxH" ARGS ${replay_args} --render ${out}/x --size 96by64)
-replay_render_case(replay_tiny_size EXIT 2 STDERR "--size.*16\\.\\.8192" ARGS ${replay_args} --render ${out}/x --size 8x8)
+replay_render_case(replay_bad_every EXIT 2 STDERR "--every" ARGS ${replay_args} --render <out>/x --every 0)
+replay_render_case(replay_every_not_a_number EXIT 2 STDERR "--every" ARGS ${replay_args} --render <out>/x --every often)
+replay_render_case(replay_bad_size EXIT 2 STDERR "--size.*WxH" ARGS ${replay_args} --render <out>/x --size 96by64)
+replay_render_case(replay_tiny_size EXIT 2 STDERR "--size.*16\\.\\.8192" ARGS ${replay_args} --render <out>/x --size 8x8)
 replay_render_case(replay_every_needs_render EXIT 2 STDERR "--every requires --render" ARGS ${replay_args} --every 5)
 replay_render_case(replay_missing_cloud EXIT 1 STDERR "no_such\\.ply: file does not exist"
-  ARGS ${replay_args} --render ${out}/x --cloud ${out}/no_such.ply)
+  ARGS ${replay_args} --render <out>/x --cloud <out>/no_such.ply)
 # No ffmpeg on PATH (PATH emptied for this test): a clear error before any work.
 replay_render_case(replay_video_needs_ffmpeg EXIT 1 STDERR "--video needs ffmpeg on PATH"
-  ARGS ${replay_args} --render ${out}/x --video ${out}/replay.mp4)
-set_property(TEST cli.render_replay_video_needs_ffmpeg APPEND PROPERTY ENVIRONMENT PATH=${out}/no_such_dir)
+  ARGS ${replay_args} --render <out>/x --video <out>/replay.mp4)
+handloco_test_output(no_ffmpeg cli.render_replay_video_needs_ffmpeg)
+set_property(TEST cli.render_replay_video_needs_ffmpeg APPEND PROPERTY ENVIRONMENT PATH=${no_ffmpeg}/no_such_dir)
 find_program(HANDLOCO_FFMPEG ffmpeg)
 if(HANDLOCO_FFMPEG)
-  replay_render_case(replay_video EXIT 0 STDOUT "video -> .*replay\\.mp4" FILES ${out}/replay.mp4
-    ARGS ${replay_args} --render ${out}/replay_video_frames --every 30 --size 96x64 --cloud ${scene} --voxel 0.1
-    --video ${out}/replay.mp4)
+  replay_render_case(replay_video EXIT 0 STDOUT "video -> .*replay\\.mp4" FILES <out>/replay.mp4
+    ARGS ${replay_args} --render <out>/frames --every 30 --size 96x64 --cloud ${scene} --voxel 0.1
+    --video <out>/replay.mp4)
+  set_tests_properties(cli.render_replay_video PROPERTIES FIXTURES_SETUP render_replay_video)
+  handloco_test_output(replay_video cli.render_replay_video)
   # The video holds every rendered frame (9: steps 0, 30, ..., 240), H.264 at the frames' size.
   find_program(HANDLOCO_FFPROBE ffprobe)
   if(HANDLOCO_FFPROBE)
     add_test(NAME cli.render_replay_video_frames
       COMMAND ${HANDLOCO_FFPROBE} -v error -count_frames -select_streams v:0
-              -show_entries stream=codec_name,width,height,nb_read_frames -of csv=p=0 ${out}/replay.mp4)
-    set_tests_properties(cli.render_replay_video_frames PROPERTIES DEPENDS cli.render_replay_video
+              -show_entries stream=codec_name,width,height,nb_read_frames -of csv=p=0 ${replay_video}/replay.mp4)
+    set_tests_properties(cli.render_replay_video_frames PROPERTIES FIXTURES_REQUIRED render_replay_video
       PASS_REGULAR_EXPRESSION "^h264,96,64,9[\r\n]")
   endif()
 endif()

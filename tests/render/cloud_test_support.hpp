@@ -1,5 +1,5 @@
 #pragma once
-// Helpers for the render tests: a scratch directory, byte-exact file
+// Helpers for the render tests: the test's output folder, byte-exact file
 // building (crafted headers and records in either byte order), random clouds
 // and point-for-point comparison.
 
@@ -19,31 +19,12 @@
 
 #include "handloco/input_error.hpp"
 #include "handloco/render/point_cloud.hpp"
+#include "support/test_output.hpp"
 
 namespace handloco::render::test {
 
 namespace fs = std::filesystem;
 
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / ("handloco_test_render_" + std::string(info->test_suite_name()) + "_" + info->name() +
-                                         "_" + std::to_string(std::random_device{}()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
 
 inline void write_bytes(const fs::path& path, const std::string& bytes) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);

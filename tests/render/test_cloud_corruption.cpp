@@ -16,7 +16,6 @@
 namespace handloco::render {
 namespace {
 
-using test::TempDir;
 
 std::string read_all(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -49,7 +48,7 @@ class Corruption : public ::testing::TestWithParam<const char*> {
     if (kind == "pcd_ascii") save_point_cloud_with_pcl(cloud, path, PclFileFormat::PcdAscii);
     return read_all(path);
   }
-  TempDir dir_;
+  std::filesystem::path dir_ = handloco::test::output_dir();
 };
 
 TEST_P(Corruption, EveryTruncation) {

@@ -20,7 +20,6 @@ namespace {
 
 using test::Bytes;
 using test::fails_with;
-using test::TempDir;
 using test::write_bytes;
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
@@ -63,7 +62,7 @@ std::string compressed_body(const std::string& unpacked, const std::string& pack
 }
 
 TEST(PcdLoading, BinaryWithPclFloatRgb) {
-  TempDir dir;
+  const std::filesystem::path dir = handloco::test::output_dir();
   Bytes body;
   // The colour word's top byte is not alpha for `rgb`: PCL leaves junk there; the loader makes points opaque.
   body.put(1.0f).put(2.0f).put(3.0f).put(colour_bits(0x7f112233u));
@@ -82,7 +81,7 @@ TEST(PcdLoading, BinaryWithPclFloatRgb) {
 }
 
 TEST(PcdLoading, BinaryRgbaWithPaddingField) {
-  TempDir dir;
+  const std::filesystem::path dir = handloco::test::output_dir();
   Header h;
   h.fields = "x y z _ rgba";
   h.sizes = "4 4 4 1 4";
@@ -98,7 +97,7 @@ TEST(PcdLoading, BinaryRgbaWithPaddingField) {
 }
 
 TEST(PcdLoading, AsciiOrganisedWithNormalsAndBothRgbSpellings) {
-  TempDir dir;
+  const std::filesystem::path dir = handloco::test::output_dir();
   Header h;
   h.fields = "x y z rgb normal_x normal_y normal_z curvature";
   h.sizes = "4 4 4 4 4 4 4 4";
@@ -130,7 +129,7 @@ TEST(PcdLoading, AsciiOrganisedWithNormalsAndBothRgbSpellings) {
 }
 
 TEST(PcdLoading, OldHeaderWithoutCountOrHeight) {
-  TempDir dir;
+  const std::filesystem::path dir = handloco::test::output_dir();
   write_bytes(dir / "old.pcd", "VERSION .5\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nPOINTS 2\nDATA ascii\n1 2 3\n4 5 6");
   const PointCloud cloud = load_point_cloud(dir / "old.pcd");
   ASSERT_EQ(cloud.size(), 2u);
@@ -138,7 +137,7 @@ TEST(PcdLoading, OldHeaderWithoutCountOrHeight) {
 }
 
 TEST(PcdLoading, BinaryCompressedFieldMajorBlocks) {
-  TempDir dir;
+  const std::filesystem::path dir = handloco::test::output_dir();
   Header h;
   h.fields = "x y z _ rgb";
   h.sizes = "4 4 4 1 4";
@@ -166,7 +165,7 @@ TEST(PcdLoading, BinaryCompressedFieldMajorBlocks) {
 }
 
 TEST(PcdLoading, EmptyCompressedCloud) {
-  TempDir dir;
+  const std::filesystem::path dir = handloco::test::output_dir();
   Header h;
   h.width = h.points = "0";
   h.data = "binary_compressed";
@@ -213,7 +212,7 @@ class BadPcd : public ::testing::Test {
     h.*member = std::move(value);
     return h;
   }
-  TempDir dir_;
+  std::filesystem::path dir_ = handloco::test::output_dir();
 };
 
 TEST_F(BadPcd, InconsistentHeader) {

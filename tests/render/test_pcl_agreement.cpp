@@ -19,7 +19,6 @@ namespace {
 
 using test::finite_only;
 using test::same_cloud;
-using test::TempDir;
 
 struct PclCase {
   const char* name;
@@ -49,7 +48,7 @@ class PclWritten : public ::testing::TestWithParam<PclCase> {};
 
 TEST_P(PclWritten, FastLoaderAgreesWithPcl) {
   const PclCase& c = GetParam();
-  TempDir dir;
+  const std::filesystem::path dir = handloco::test::output_dir();
   PointCloud source = test::random_cloud(2000, 7);
   if (!c.normals) {
     source.normals.clear();
@@ -81,7 +80,7 @@ class OurPly : public ::testing::TestWithParam<std::tuple<PlyEncoding, bool>> {}
 
 TEST_P(OurPly, PclReadsWhatTheWriterWrites) {
   const auto [encoding, alpha] = GetParam();
-  TempDir dir;
+  const std::filesystem::path dir = handloco::test::output_dir();
   const PointCloud source = finite_only(test::random_cloud(1500, 11));
   const auto path = dir / "ours.ply";
   write_ply(source, path, {encoding, alpha, "test"});
@@ -99,7 +98,7 @@ INSTANTIATE_TEST_SUITE_P(Encodings, OurPly,
                                             ::testing::Bool()));
 
 TEST(PlyWriter, RtabmapLayoutIs31BytesAPoint) {
-  TempDir dir;
+  const std::filesystem::path dir = handloco::test::output_dir();
   const PointCloud source = finite_only(test::random_cloud(100, 3));
   write_ply(source, dir / "rtab.ply", {PlyEncoding::BinaryLittleEndian, false, ""});
   const std::string header =

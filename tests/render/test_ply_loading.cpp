@@ -15,7 +15,6 @@ namespace {
 
 using test::Bytes;
 using test::fails_with;
-using test::TempDir;
 using test::write_bytes;
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
@@ -59,7 +58,7 @@ void expect_rtab_points(const PointCloud& cloud) {
 }
 
 TEST(PlyLoading, RtabmapLayoutLittleEndianUsesTheFastPath) {
-  TempDir dir;
+  const std::filesystem::path dir = handloco::test::output_dir();
   write_bytes(dir / "map.ply", rtabmap_binary(false));
   CloudLoadReport report;
   const PointCloud cloud = load_point_cloud(dir / "map.ply", {}, &report);
@@ -74,7 +73,7 @@ TEST(PlyLoading, RtabmapLayoutLittleEndianUsesTheFastPath) {
 }
 
 TEST(PlyLoading, BigEndianGivesTheSameCloud) {
-  TempDir dir;
+  const std::filesystem::path dir = handloco::test::output_dir();
   write_bytes(dir / "map.ply", rtabmap_binary(true));
   CloudLoadReport report;
   expect_rtab_points(load_point_cloud(dir / "map.ply", {}, &report));
@@ -82,7 +81,7 @@ TEST(PlyLoading, BigEndianGivesTheSameCloud) {
 }
 
 TEST(PlyLoading, AsciiGivesTheSameCloud) {
-  TempDir dir;
+  const std::filesystem::path dir = handloco::test::output_dir();
   write_bytes(dir / "map.ply", std::string("ply\nformat ascii 1.0\nelement vertex 3\n") + kRtabmapProperties +
                                    "end_header\n"
                                    "1.5 -2.25 3 10 20 30 0 1 0 0.01\n"
@@ -94,7 +93,7 @@ TEST(PlyLoading, AsciiGivesTheSameCloud) {
 }
 
 TEST(PlyLoading, OtherPropertiesAndElementsAreIgnored) {
-  TempDir dir;
+  const std::filesystem::path dir = handloco::test::output_dir();
   // PCL's writer adds a camera element; meshes have faces; scanners add per-vertex extras.
   Bytes bytes;
   bytes.text(
@@ -118,7 +117,7 @@ TEST(PlyLoading, OtherPropertiesAndElementsAreIgnored) {
 }
 
 TEST(PlyLoading, AsciiSkipsElementsBeforeTheVertices) {
-  TempDir dir;
+  const std::filesystem::path dir = handloco::test::output_dir();
   write_bytes(dir / "a.ply",
               "ply\r\nformat ascii 1.0\r\nelement face 2\r\nproperty list uchar int vertex_indices\r\n"
               "element vertex 1\r\nproperty float x\r\nproperty float y\r\nproperty float z\r\nend_header\r\n"
@@ -130,7 +129,7 @@ TEST(PlyLoading, AsciiSkipsElementsBeforeTheVertices) {
 }
 
 TEST(PlyLoading, GeneralTypesAreConverted) {
-  TempDir dir;
+  const std::filesystem::path dir = handloco::test::output_dir();
   // Double coordinates, 16-bit and float colour channels, nx/ny/nz spellings: the general loop.
   Bytes bytes;
   bytes.text(
@@ -151,13 +150,13 @@ TEST(PlyLoading, GeneralTypesAreConverted) {
 }
 
 TEST(PlyLoading, EmptyVertexElementGivesAnEmptyCloud) {
-  TempDir dir;
+  const std::filesystem::path dir = handloco::test::output_dir();
   write_bytes(dir / "empty.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty float x\nproperty float y\nproperty float z\nend_header\n");
   EXPECT_TRUE(load_point_cloud(dir / "empty.ply").empty());
 }
 
 TEST(PlyLoading, AsciiNonFiniteSpellingsAreDropped) {
-  TempDir dir;
+  const std::filesystem::path dir = handloco::test::output_dir();
   write_bytes(dir / "inf.ply",
               "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nend_header\n"
               "inf 0 0\n0 -inf 0\n0 0 1e999\n1 +2 -3\n");
@@ -176,7 +175,7 @@ class BadPly : public ::testing::Test {
     fragments.insert(fragments.begin(), "bad.ply");
     return fails_with([&] { load_point_cloud(dir_ / "bad.ply"); }, fragments);
   }
-  TempDir dir_;
+  std::filesystem::path dir_ = handloco::test::output_dir();
 };
 
 const std::string kXyz = "property float x\nproperty float y\nproperty float z\n";

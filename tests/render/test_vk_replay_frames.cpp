@@ -13,6 +13,8 @@
 #include "handloco/replay.hpp"
 #include "handloco/vulkan/replay_frames.hpp"
 #include "render/vk_test_support.hpp"
+#include "support/png_reader.hpp"
+#include "support/test_output.hpp"
 
 namespace handloco::vulkan::testing {
 namespace {
@@ -73,9 +75,7 @@ TEST_F(VkReplayFrames, BadOptionsThrow) {
 // 0.5 s of a fist moving 10 cm (translation), then 0.5 s flat (fixed); the hand 0.3 m ahead
 // and 0.2 m below a head at 1.2 m, so it is in view; a grey floor far below.
 TEST_F(VkReplayFrames, AFrameDuringTranslationShowsTheHandInTheTranslationColour) {
-  const auto dir = std::filesystem::path(HANDLOCO_BINARY_DIR) / "test_vk_replay_frames";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const auto dir = handloco::test::output_dir();
   std::vector<CaptureRow> rows;
   for (int i = 0; i < 72; ++i) {
     CaptureRow row;
@@ -114,8 +114,8 @@ TEST_F(VkReplayFrames, AFrameDuringTranslationShowsTheHandInTheTranslationColour
   EXPECT_EQ(writer.files()[2].filename(), "frame_000020.png");
   ASSERT_EQ(modes[20], Mode::Translation);
   ASSERT_EQ(modes[60], Mode::Fixed);
-  const RgbImage translating = read_png(writer.files()[2]);
-  const RgbImage fixed = read_png(writer.files()[6]);
+  const RgbImage translating = handloco::test::read_png_rgb(writer.files()[2]);
+  const RgbImage fixed = handloco::test::read_png_rgb(writer.files()[6]);
   EXPECT_GT(count_pixels(translating, mode_color(Mode::Translation)), 20);
   EXPECT_EQ(count_pixels(translating, mode_color(Mode::Fixed)), 0);
   EXPECT_GT(count_pixels(fixed, mode_color(Mode::Fixed)), 20);

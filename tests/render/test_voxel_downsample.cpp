@@ -68,7 +68,7 @@ TEST(VoxelDownsample, RejectsBadSizes) {
 }
 
 TEST(VoxelDownsample, AsALoadOption) {
-  test::TempDir dir;
+  const std::filesystem::path dir = handloco::test::output_dir();
   // Written without alpha: the loaded points are opaque.
   const PointCloud cloud = test::with_alpha(test::finite_only(test::random_cloud(5000, 9)), 255);
   write_ply(cloud, dir / "c.ply");

@@ -1,14 +1,12 @@
 // The Vulkan tests' fixture and image helpers (vk_test_support.hpp).
 
 #include "vk_test_support.hpp"
+#include "support/png_reader.hpp"
+#include "support/test_output.hpp"
 
 #include <algorithm>
 #include <cstdlib>
 #include <stdexcept>
-
-#define STB_IMAGE_IMPLEMENTATION
-#define STBI_ONLY_PNG
-#include <stb/stb_image.h>
 
 namespace handloco::vulkan::testing {
 
@@ -77,7 +75,7 @@ RgbImage diff_image(const RgbImage& a, const RgbImage& b) {
 }
 
 void save_failure(const std::string& name, const RgbImage& actual, const RgbImage& expected) {
-  const std::filesystem::path dir = std::filesystem::path(HANDLOCO_BINARY_DIR) / "tests/render/vk_failures";
+  const std::filesystem::path dir = handloco::test::output_dir("failures");
   std::filesystem::create_directories(dir);
   write_png(actual, dir / (name + "-actual.png"));
   write_png(expected, dir / (name + "-expected.png"));
@@ -89,21 +87,6 @@ void save_failure(const std::string& name, const RgbImage& actual, const RgbImag
 
 std::filesystem::path golden_path(const std::string& name) {
   return std::filesystem::path(HANDLOCO_SOURCE_DIR) / "tests/render/golden" / (name + ".png");
-}
-
-RgbImage read_png(const std::filesystem::path& path) {
-  int w = 0, h = 0, channels = 0;
-  stbi_uc* data = stbi_load(path.string().c_str(), &w, &h, &channels, 3);
-  if (data == nullptr) throw std::runtime_error(path.string() + ": cannot read PNG");
-  RgbImage image(w, h);
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      const stbi_uc* p = data + (static_cast<std::size_t>(y) * w + x) * 3;
-      image.set(x, y, Rgb{p[0], p[1], p[2]});
-    }
-  }
-  stbi_image_free(data);
-  return image;
 }
 
 void expect_matches_golden(const std::string& name, const RgbImage& actual, int max_tolerance, double mean_tolerance) {
@@ -119,7 +102,7 @@ void expect_matches_golden(const std::string& name, const RgbImage& actual, int 
     ADD_FAILURE() << path.string() << " is missing; regenerate with HANDLOCO_UPDATE_GOLDEN=1 (docs/rendering.md)";
     return;
   }
-  const RgbImage golden = read_png(path);
+  const RgbImage golden = handloco::test::read_png_rgb(path);
   if (golden.width() != actual.width() || golden.height() != actual.height()) {
     save_failure(name, actual, golden);
     return;

@@ -37,7 +37,7 @@ ImageDiff compare(const RgbImage& a, const RgbImage& b);
 // |a - b| per channel, amplified x4, for looking at.
 RgbImage diff_image(const RgbImage& a, const RgbImage& b);
 
-// Writes <build>/tests/render/vk_failures/<name>-{actual,expected,diff}.png.
+// Writes <build>/test-output/<Suite.Name>/failures/<name>-{actual,expected,diff}.png.
 void save_failure(const std::string& name, const RgbImage& actual, const RgbImage& expected);
 
 // Compares with tests/render/golden/<name>.png (writes it instead when
@@ -45,7 +45,6 @@ void save_failure(const std::string& name, const RgbImage& actual, const RgbImag
 void expect_matches_golden(const std::string& name, const RgbImage& actual, int max_tolerance, double mean_tolerance);
 
 std::filesystem::path golden_path(const std::string& name);
-RgbImage read_png(const std::filesystem::path& path);  // throws std::runtime_error
 
 // Pixels whose colour is within `tolerance` per channel of `color`.
 int count_pixels(const RgbImage& image, Rgb color, int tolerance = 0);

@@ -9,6 +9,7 @@
 
 #include "capture_timeline.hpp"
 #include "handloco/capture.hpp"
+#include "support/test_output.hpp"
 
 using namespace handloco;
 using replay_runtime::CaptureTimeline;
@@ -127,7 +128,7 @@ TEST(ReplayTimeline, UnknownRadiusStaysUnknown) {
 
 TEST(ReplayTimeline, LoadsACaptureAndPrefersTheRightHandsHead) {
   // Written by hand in capture CSV v1: two frames, both hands, different heads.
-  const std::filesystem::path path = std::filesystem::path(HANDLOCO_TEST_WORK_DIR) / "two_frames.capture.csv";
+  const std::filesystem::path path = handloco::test::output_dir() / "two_frames.capture.csv";
   std::filesystem::create_directories(path.parent_path());
   {
     std::ofstream out(path);

@@ -23,10 +23,8 @@
 #include <thread>
 #include <vector>
 
-#define STB_IMAGE_IMPLEMENTATION
-#define STBI_ONLY_PNG
-#include <stb/stb_image.h>
-
+#include "support/png_reader.hpp"
+#include "support/test_output.hpp"
 #include "test_replay_vulkan_client.hpp"
 
 namespace fs = std::filesystem;
@@ -35,33 +33,18 @@ using handloco::xr_test::VulkanXrClient;
 
 namespace {
 
-const fs::path kWork = fs::path(HANDLOCO_TEST_WORK_DIR);
-
+// A folder inside the running test's own output folder, emptied.
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = kWork / name;
+  const fs::path dir = handloco::test::output_dir() / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
 }
 
-struct Png {
-  int width = 0, height = 0;
-  std::vector<unsigned char> rgb;  // 3 bytes per pixel, top row first
-  std::array<unsigned char, 3> at(int x, int y) const {
-    const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 3;
-    return {rgb[i], rgb[i + 1], rgb[i + 2]};
-  }
-};
-
-Png read_png(const fs::path& path) {
-  Png png;
-  int channels = 0;
-  unsigned char* data = stbi_load(path.c_str(), &png.width, &png.height, &channels, 3);
-  if (data == nullptr) return png;
-  png.rgb.assign(data, data + static_cast<std::size_t>(png.width) * static_cast<std::size_t>(png.height) * 3);
-  stbi_image_free(data);
-  return png;
-}
+using handloco::Rgb;
+using handloco::RgbImage;
+using handloco::test::packed;
+using handloco::test::read_png_rgb;
 
 // --- the runtime's environment variables, checked at xrCreateInstance ---
 
@@ -306,14 +289,13 @@ TEST(ReplayVulkan, ClearedSwapchainLayersComeBackAsThePng) {
   EXPECT_TRUE(fs::is_empty(frames));
 
   ASSERT_EQ(xrEndFrame(client.session, &end), XR_SUCCESS);
-  const Png png = read_png(frames / "frame_000000.png");
-  ASSERT_EQ(png.width, 128);
-  ASSERT_EQ(png.height, 48);
+  const RgbImage png = read_png_rgb(frames / "frame_000000.png");
+  ASSERT_EQ(png.width(), 128);
+  ASSERT_EQ(png.height(), 48);
   for (int y = 0; y < 48; ++y) {
     for (int x = 0; x < 128; ++x) {
-      const std::array<unsigned char, 3> want = x < 64 ? std::array<unsigned char, 3>{255, 0, 0}
-                                                       : std::array<unsigned char, 3>{0, 51, 255};
-      ASSERT_EQ(png.at(x, y), want) << x << "," << y;
+      const Rgb want = x < 64 ? Rgb{255, 0, 0} : Rgb{0, 51, 255};
+      ASSERT_EQ(packed(png.at(x, y)), packed(want)) << x << "," << y;
     }
   }
 
@@ -332,12 +314,12 @@ TEST(ReplayVulkan, ClearedSwapchainLayersComeBackAsThePng) {
   end.displayTime = frame.predictedDisplayTime;
   ASSERT_EQ(xrEndFrame(client.session, &end), XR_SUCCESS);
   EXPECT_FALSE(fs::exists(frames / "frame_000001.png"));
-  const Png second = read_png(frames / "frame_000002.png");
-  ASSERT_EQ(second.width, 50);
-  ASSERT_EQ(second.height, 16);  // the shorter left view is padded (black) below
-  EXPECT_EQ(second.at(0, 0), (std::array<unsigned char, 3>{255, 0, 0}));
-  EXPECT_EQ(second.at(0, 12), (std::array<unsigned char, 3>{0, 0, 0}));
-  EXPECT_EQ(second.at(49, 15), (std::array<unsigned char, 3>{0, 51, 255}));
+  const RgbImage second = read_png_rgb(frames / "frame_000002.png");
+  ASSERT_EQ(second.width(), 50);
+  ASSERT_EQ(second.height(), 16);  // the shorter left view is padded (black) below
+  EXPECT_EQ(packed(second.at(0, 0)), 0xff0000u);
+  EXPECT_EQ(packed(second.at(0, 12)), 0x000000u);
+  EXPECT_EQ(packed(second.at(49, 15)), 0x0033ffu);
 
   ASSERT_EQ(xrDestroySwapchain(unreleased), XR_SUCCESS);
   EXPECT_EQ(xrDestroySwapchain(unreleased), XR_ERROR_HANDLE_INVALID);
@@ -702,12 +684,12 @@ TEST(ReplayVulkan, HelloXrRunsToTheCapturesEnd) {
   for (const auto& entry : fs::directory_iterator(frames)) got.insert(entry.path().filename().string());
   EXPECT_EQ(got, want);
   for (const std::string& name : want) {
-    const Png png = read_png(frames / name);
-    ASSERT_EQ(png.width, 256) << name;
-    ASSERT_EQ(png.height, 96) << name;
-    std::set<std::array<unsigned char, 3>> colours;
-    for (int y = 0; y < png.height; ++y) {
-      for (int x = 0; x < png.width; ++x) colours.insert(png.at(x, y));
+    const RgbImage png = read_png_rgb(frames / name);
+    ASSERT_EQ(png.width(), 256) << name;
+    ASSERT_EQ(png.height(), 96) << name;
+    std::set<unsigned> colours;
+    for (int y = 0; y < png.height(); ++y) {
+      for (int x = 0; x < png.width(); ++x) colours.insert(packed(png.at(x, y)));
     }
     EXPECT_GT(colours.size(), 2u) << name << ": the cubes should show over the background";
   }

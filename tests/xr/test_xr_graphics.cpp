@@ -11,11 +11,8 @@
 #include <string>
 #include <vector>
 
-#define STB_IMAGE_IMPLEMENTATION
-#define STBI_ONLY_PNG
-#include <stb/stb_image.h>
-
 #include "handloco/png.hpp"
+#include "support/png_reader.hpp"
 #include "xr_app_support.hpp"
 
 namespace {
@@ -38,20 +35,7 @@ Env graphics_env(const fs::path& frames, int every) {
   return env;
 }
 
-RgbImage read_rgb_png(const fs::path& path) {
-  int width = 0, height = 0, channels = 0;
-  unsigned char* data = stbi_load(path.c_str(), &width, &height, &channels, 3);
-  if (data == nullptr) throw std::runtime_error("cannot read " + path.string());
-  RgbImage image(width, height);
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      const unsigned char* p = data + (static_cast<std::size_t>(y) * width + x) * 3;
-      image.set(x, y, Rgb{p[0], p[1], p[2]});
-    }
-  }
-  stbi_image_free(data);
-  return image;
-}
+using handloco::test::read_png_rgb;
 
 // The demo with its scene (voxelized to 5 cm: lavapipe at 96 x 64 per eye), every 300th
 // frame written; shared by the tests below (one run, about 10 s on two cores).
@@ -63,11 +47,11 @@ struct GraphicsRun {
 const GraphicsRun& demo_run() {
   static const GraphicsRun run = [] {
     GraphicsRun r;
-    r.frames = kWork / "graphics-demo" / "frames";
+    r.frames = work_dir() / "graphics-demo" / "frames";
     fs::remove_all(r.frames.parent_path());
     r.result = run_xr("graphics-demo", graphics_env(r.frames, 300),
                       {"--cloud", kScene, "--voxel", "0.05", "--vk-validation"}, /*headless=*/false);
-    r.out = kWork / "graphics-demo" / "out";
+    r.out = work_dir() / "graphics-demo" / "out";
     return r;
   }();
   return run;
@@ -85,7 +69,7 @@ TEST(XrGraphics, DrawsEveryFrameOnTheRuntimesVulkanDeviceWithBothValidationLayer
     std::snprintf(name, sizeof name, "frame_%06d.png", k);
     const fs::path path = r.frames / name;
     ASSERT_TRUE(fs::exists(path)) << path;
-    const RgbImage image = read_rgb_png(path);
+    const RgbImage image = read_png_rgb(path);
     EXPECT_EQ(image.width(), 192);  // the two eyes side by side
     EXPECT_EQ(image.height(), 64);
   }
@@ -100,20 +84,20 @@ TEST(XrGraphics, DrawingChangesNothingInThePipe) {
   headless["HANDLOCO_REPLAY_RATE"] = "45";
   const RunResult h = run_xr("graphics-headless-twin", headless);
   ASSERT_EQ(h.exit_code, 0) << h.err;
-  expect_same_trajectory(r.out / "trajectory.csv", kWork / "graphics-headless-twin" / "out" / "trajectory.csv", 0);
+  expect_same_trajectory(r.out / "trajectory.csv", work_dir() / "graphics-headless-twin" / "out" / "trajectory.csv", 0);
 }
 
 TEST(XrGraphics, ASubmittedFrameMatchesItsGolden) {
   // Frame 600 (13.3 s): the operator rotating, hand orange, vignette on, both eyes.
   const GraphicsRun& r = demo_run();
   ASSERT_EQ(r.result.exit_code, 0) << r.result.err;
-  const RgbImage actual = read_rgb_png(r.frames / "frame_000600.png");
+  const RgbImage actual = read_png_rgb(r.frames / "frame_000600.png");
   if (std::getenv("HANDLOCO_UPDATE_GOLDEN") != nullptr) {
     handloco::write_png(actual, kGolden);
     GTEST_SKIP() << "golden written: " << kGolden;
   }
   ASSERT_TRUE(fs::exists(kGolden)) << kGolden << " (HANDLOCO_UPDATE_GOLDEN=1 writes it)";
-  const RgbImage expected = read_rgb_png(kGolden);
+  const RgbImage expected = read_png_rgb(kGolden);
   ASSERT_EQ(actual.width(), expected.width());
   ASSERT_EQ(actual.height(), expected.height());
   int max = 0, differing = 0;
@@ -144,7 +128,7 @@ TEST(XrGraphics, ASubmittedFrameMatchesItsGolden) {
 
 TEST(XrGraphics, ASessionTheRuntimeStopsIsBegunAgainAndRunsToTheEnd) {
   // The headset taken off at 10 s and put back on: STOPPING -> IDLE -> READY -> begin.
-  Env env = graphics_env(kWork / "graphics-restart" / "frames", 1000);
+  Env env = graphics_env(work_dir() / "graphics-restart" / "frames", 1000);
   env["HANDLOCO_REPLAY_STOP_AT"] = "10";
   const RunResult r = run_xr("graphics-restart", env, {"--cloud", "", "--vk-validation"}, /*headless=*/false);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
@@ -154,7 +138,7 @@ TEST(XrGraphics, ASessionTheRuntimeStopsIsBegunAgainAndRunsToTheEnd) {
   EXPECT_EQ(count(r.err, "session EXITING"), 1u) << r.err;
   EXPECT_NE(r.out.find("restarted the session 1 time(s)"), std::string::npos) << r.out;
   // Every frame after the restart was stepped too, in time order.
-  const auto rows = read_csv(kWork / "graphics-restart" / "out" / "trajectory.csv");
+  const auto rows = read_csv(work_dir() / "graphics-restart" / "out" / "trajectory.csv");
   ASSERT_GT(rows.size(), 1000u);
   for (std::size_t i = 1; i < rows.size(); ++i) ASSERT_LT(std::stoll(rows[i - 1][0]), std::stoll(rows[i][0])) << "row " << i;
 }
@@ -168,10 +152,10 @@ int pixels_of(const RgbImage& image, Rgb color, int x0, int x1) {
 }
 
 TEST(XrGraphics, AGuidedRecordingShowsItsPromptsInBothEyes) {
-  const fs::path frames = kWork / "graphics-guided" / "frames";
+  const fs::path frames = work_dir() / "graphics-guided" / "frames";
   Env env = graphics_env(frames, 100);
   env["HANDLOCO_REPLAY_VIEW_SIZE"] = "160x120";
-  const fs::path capture = kWork / "graphics-guided" / "guided.capture.csv";
+  const fs::path capture = work_dir() / "graphics-guided" / "guided.capture.csv";
   const RunResult r = run_xr("graphics-guided", env,
                              {"--cloud", "", "--record", capture.string(), "--record-labelled", "--label-rounds", "1",
                               "--vk-validation"},
@@ -179,8 +163,8 @@ TEST(XrGraphics, AGuidedRecordingShowsItsPromptsInBothEyes) {
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   expect_validated_clean(r);
   // Frame 100 is 2.2 s in: MAKE A FIST (yellow); frame 200, 4.4 s: RELAX (blue).
-  const RgbImage fist = read_rgb_png(frames / "frame_000100.png");
-  const RgbImage relax = read_rgb_png(frames / "frame_000200.png");
+  const RgbImage fist = read_png_rgb(frames / "frame_000100.png");
+  const RgbImage relax = read_png_rgb(frames / "frame_000200.png");
   for (int eye = 0; eye < 2; ++eye) {
     EXPECT_GT(pixels_of(fist, Rgb{255, 235, 60}, eye * 160, eye * 160 + 160), 50) << "eye " << eye;
     EXPECT_EQ(pixels_of(fist, Rgb{120, 170, 255}, eye * 160, eye * 160 + 160), 0) << "eye " << eye;
@@ -189,8 +173,8 @@ TEST(XrGraphics, AGuidedRecordingShowsItsPromptsInBothEyes) {
 }
 
 TEST(XrGraphics, AMissingCloudIsAClearError) {
-  const RunResult r = run_xr("graphics-no-cloud", graphics_env(kWork / "graphics-no-cloud" / "frames", 1),
-                             {"--cloud", (kWork / "nowhere.ply").string()}, /*headless=*/false);
+  const RunResult r = run_xr("graphics-no-cloud", graphics_env(work_dir() / "graphics-no-cloud" / "frames", 1),
+                             {"--cloud", (work_dir() / "nowhere.ply").string()}, /*headless=*/false);
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   EXPECT_NE(r.err.find("nowhere.ply"), std::string::npos) << r.err;
 }

@@ -34,7 +34,7 @@ TEST(XrHeadless, TrajectoryEqualsReplayAtTheCapturesRate) {
   expect_validated_clean(r);
   EXPECT_NE(r.out.find("xr: 288 frames from 'handloco replay runtime'"), std::string::npos) << r.out;
   // synth starts at t = 0; XrTime must be positive, so the runtime starts it at 1 s.
-  expect_same_trajectory(kWork / "same_as_replay/out/trajectory.csv", replay("same_as_replay", capture),
+  expect_same_trajectory(work_dir() / "same_as_replay/out/trajectory.csv", replay("same_as_replay", capture),
                          1'000'000'000);
 }
 
@@ -60,7 +60,7 @@ TEST(XrHeadless, DropoutsMatchReplayAndStayUnclassified) {
   const RunResult r = run_xr("dropouts", env);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   expect_validated_clean(r);
-  const fs::path xr = kWork / "dropouts/out/trajectory.csv";
+  const fs::path xr = work_dir() / "dropouts/out/trajectory.csv";
   expect_same_trajectory(xr, replay("dropouts", kDemo), 1'000'000'000);
   std::size_t unclassified = 0;
   for (const auto& row : read_csv(xr)) unclassified += row[2].empty() ? 1 : 0;
@@ -69,20 +69,20 @@ TEST(XrHeadless, DropoutsMatchReplayAndStayUnclassified) {
 
 TEST(XrHeadless, RecordingReplaysToTheSameTrajectory) {
   const std::string capture = session_capture().string();
-  const fs::path record = kWork / "record" / "live.capture.csv";
-  fs::remove_all(kWork / "record");
-  fs::create_directories(kWork / "record");
+  const fs::path record = work_dir() / "record" / "live.capture.csv";
+  fs::remove_all(work_dir() / "record");
+  fs::create_directories(work_dir() / "record");
   const RunResult r = run(
-      {kHandloco, "xr", "--headless", "--model", kModel, "--out", (kWork / "record/out").string(), "--record",
+      {kHandloco, "xr", "--headless", "--model", kModel, "--out", (work_dir() / "record/out").string(), "--record",
        record.string()},
-      xr_env(capture), (kWork / "record").string());
+      xr_env(capture), (work_dir() / "record").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto rows = handloco::read_capture(record);
   ASSERT_EQ(rows.size(), 2u * 288u);  // both hands, every frame
   EXPECT_EQ(rows.front().frame.t_ns, 1'000'000'000);
   EXPECT_TRUE(rows.front().head.has_value());
   // Replaying the recording walks the live path again: the XrTimes are kept.
-  expect_same_trajectory(kWork / "record/out/trajectory.csv", replay("record", record.string()), 0);
+  expect_same_trajectory(work_dir() / "record/out/trajectory.csv", replay("record", record.string()), 0);
 }
 
 TEST(XrHeadless, OtherRateInterpolatesAndStillEnds) {
@@ -116,7 +116,7 @@ TEST(XrHeadless, MissingCaptureVariableIsAClearError) {
 }
 
 TEST(XrHeadless, UnreadableCaptureNamesTheFile) {
-  const RunResult r = run_xr("bad_capture", xr_env((kWork / "no_such.capture.csv").string()));
+  const RunResult r = run_xr("bad_capture", xr_env((work_dir() / "no_such.capture.csv").string()));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("no_such.capture.csv"), std::string::npos) << r.err;
 }
@@ -139,7 +139,7 @@ TEST(XrHeadless, RuntimeWithoutHandTrackingIsRefused) {
 
 TEST(XrHeadless, NoRuntimeIsAClearError) {
   Env env = xr_env(session_capture().string());
-  env["XR_RUNTIME_JSON"] = (kWork / "no_such_runtime.json").string();
+  env["XR_RUNTIME_JSON"] = (work_dir() / "no_such_runtime.json").string();
   const RunResult r = run_xr("no_runtime", env);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("XR_ERROR_RUNTIME_UNAVAILABLE"), std::string::npos) << r.err;
@@ -157,7 +157,7 @@ struct Interrupted {
 };
 
 Interrupted record_and_interrupt(const std::string& name, int signal) {
-  const fs::path dir = kWork / name;
+  const fs::path dir = work_dir() / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   Env env = xr_env(kDemo);
@@ -196,7 +196,7 @@ TEST(XrInterrupted, SigintAndSigtermEndTheSessionAndCommitEveryFrame) {
     EXPECT_EQ(rows.size() % 2, 0u);
     EXPECT_GT(rows.size(), 2u * 20);
     EXPECT_LT(rows.size(), 2u * 45 * 10);
-    const auto trajectory = read_csv(kWork / (signal == SIGINT ? "sigint" : "sigterm") / "out/trajectory.csv");
+    const auto trajectory = read_csv(work_dir() / (signal == SIGINT ? "sigint" : "sigterm") / "out/trajectory.csv");
     EXPECT_EQ(trajectory.size(), rows.size() / 2);
     expect_validated_clean(i.run);
   }
@@ -240,10 +240,10 @@ TEST(XrHeadless, ASystemGestureHandDoesNotSteer) {
     return t >= 8.5 && t < 14.5;
   };
   std::size_t rotating_plain = 0, rotating_gesture = 0;
-  for (const auto& row : read_csv(kWork / "aim-plain" / "out" / "trajectory.csv")) {
+  for (const auto& row : read_csv(work_dir() / "aim-plain" / "out" / "trajectory.csv")) {
     if (in_window(row) && row[6] == "rotation") ++rotating_plain;
   }
-  const auto rows = read_csv(kWork / "aim-system-gesture" / "out" / "trajectory.csv");
+  const auto rows = read_csv(work_dir() / "aim-system-gesture" / "out" / "trajectory.csv");
   std::vector<std::string> first_in_window;
   for (const auto& row : rows) {
     if (!in_window(row)) continue;
@@ -258,7 +258,7 @@ TEST(XrHeadless, ASystemGestureHandDoesNotSteer) {
 TEST(XrHeadless, AGuidedRecordingLabelsTheScheduleAndTrainsAModel) {
   Env env = xr_env(kDemo);
   env["HANDLOCO_REPLAY_RATE"] = "45";
-  const fs::path capture = kWork / "guided" / "guided.capture.csv";
+  const fs::path capture = work_dir() / "guided" / "guided.capture.csv";
   const RunResult r = run_xr("guided", env, {"--record", capture.string(), "--record-labelled", "--label-rounds", "1"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   expect_validated_clean(r);
@@ -289,10 +289,10 @@ TEST(XrHeadless, AGuidedRecordingLabelsTheScheduleAndTrainsAModel) {
   for (const char* label : {"fist", "pointing", "unknown"}) EXPECT_NEAR(labels[label], 157, 1) << label;  // 3.5 s at 45 Hz
 
   // What it is for: fine-tuning the shipped model on the operator's own hand.
-  const fs::path tuned = kWork / "guided" / "tuned.json";
+  const fs::path tuned = work_dir() / "guided" / "tuned.json";
   const RunResult train = run({kHandloco, "train", "--data", capture.string(), "--init", kModel, "--epochs", "3",
                                "--out", tuned.string()},
-                              {}, (kWork / "guided").string());
+                              {}, (work_dir() / "guided").string());
   EXPECT_EQ(train.exit_code, 0) << train.out << train.err;
   EXPECT_TRUE(fs::exists(tuned));
 }

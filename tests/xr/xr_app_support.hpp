@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "support/test_output.hpp"
 #include "xr_run.hpp"
 
 namespace handloco::xr_test {
@@ -25,20 +26,19 @@ using Env = std::map<std::string, std::optional<std::string>>;
 inline const std::string kHandloco = HANDLOCO_EXE;
 inline const std::string kModel = std::string(HANDLOCO_SOURCE_DIR) + "/assets/models/gesture-pose.json";
 inline const std::string kDemo = std::string(HANDLOCO_SOURCE_DIR) + "/assets/captures/demo.capture.csv";
-inline const fs::path kWork = fs::path(HANDLOCO_TEST_WORK_DIR);
+// The running test's own output folder (tests/support/test_output.hpp): every
+// run, recording and replay of a test lies below it.
+inline fs::path work_dir() { return handloco::test::output_dir(); }
 
-// The synthesized session: 4 s at 72 Hz, both hands (the runtime's default rate).
+// The synthesized session: 4 s at 72 Hz, both hands (the runtime's default rate),
+// made once per test in the test's own folder.
 inline fs::path session_capture() {
-  static const fs::path path = [] {
-    const fs::path p = kWork / "session.capture.csv";
-    fs::remove(p);
-    fs::remove(p.string() + ".partial");  // left by an interrupted earlier run, which synth would refuse
-    const RunResult r = run({kHandloco, "synth", "--sequence", "4", "--seed", "3", "--rate", "72", "--out", p.string()},
-                            {}, (kWork / "synth").string());
-    if (r.exit_code != 0) throw std::runtime_error("handloco synth failed: " + r.err);
-    return p;
-  }();
-  return path;
+  const fs::path p = work_dir() / "session.capture.csv";
+  if (fs::exists(p)) return p;
+  const RunResult r = run({kHandloco, "synth", "--sequence", "4", "--seed", "3", "--rate", "72", "--out", p.string()},
+                          {}, (work_dir() / "synth").string());
+  if (r.exit_code != 0) throw std::runtime_error("handloco synth failed: " + r.err);
+  return p;
 }
 
 inline Env xr_env(const std::string& capture) {
@@ -54,7 +54,7 @@ inline Env xr_env(const std::string& capture) {
 // `handloco xr --headless ...` (headless = false: with graphics, XR_KHR_vulkan_enable2).
 inline RunResult run_xr(const std::string& name, const Env& env, const std::vector<std::string>& extra = {},
                         bool headless = true) {
-  const fs::path dir = kWork / name;
+  const fs::path dir = work_dir() / name;
   fs::remove_all(dir);
   std::vector<std::string> argv = {kHandloco, "xr", "--model", kModel, "--out", (dir / "out").string()};
   if (headless) argv.insert(argv.begin() + 2, "--headless");
@@ -63,7 +63,7 @@ inline RunResult run_xr(const std::string& name, const Env& env, const std::vect
 }
 
 inline fs::path replay(const std::string& name, const std::string& capture) {
-  const fs::path dir = kWork / name / "replay";
+  const fs::path dir = work_dir() / name / "replay";
   const RunResult r =
       run({kHandloco, "replay", "--capture", capture, "--model", kModel, "--out", dir.string()}, {}, dir.string());
   EXPECT_EQ(r.exit_code, 0) << r.err;

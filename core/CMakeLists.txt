@@ -11,6 +11,8 @@ add_library(handloco_core
   # MLP inference and the model file
   src/mlp.cpp
   src/model_file.cpp
+  # reading a JSON file (the model, the config)
+  src/json_document.cpp
   # locomotion
   src/locomotion.cpp
   # stable gestures and comfort (issue 4)

@@ -3,16 +3,13 @@
 #include "handloco/config.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <fstream>
-#include <iterator>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
 #include "handloco/input_error.hpp"
+#include "handloco/json_document.hpp"
 
 namespace handloco {
 namespace {
@@ -369,29 +366,9 @@ PipelineParams parse_config(const json& doc, const std::string& source_name, std
 }
 
 PipelineParams load_config(const std::filesystem::path& path) {
-  const std::string name = path.string();
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError(name, 0, "config file not found");
-  if (std::filesystem::is_directory(path, ec)) throw InputError(name, 0, "is a directory, not a config file");
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError(name, 0, std::string("cannot open config file: ") + std::strerror(errno));
-  const std::string text{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
-  if (file.bad()) throw InputError(name, 0, "cannot read config file");
-  json document;
-  try {
-    document = json::parse(text);
-  } catch (const json::parse_error& e) {
-    const std::size_t offset = std::min(e.byte > 0 ? e.byte - 1 : 0, text.size());
-    std::string what = e.what();
-    if (const auto colon = what.find(": ", what.find("parse error")); colon != std::string::npos) {
-      what = what.substr(colon + 2);
-    }
-    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n');
-    throw InputError(name, line, "invalid JSON: " + what);
-  } catch (const json::exception& e) {
-    throw InputError(name, 0, std::string("invalid JSON: ") + e.what());
-  }
-  return parse_config(document, name, text);
+  const JsonDocument document = read_json_document(
+      path, {.kind = "config", .access_errors = false, .syntax_error_column = false, .strip_exception_id = false});
+  return parse_config(document.json, path.string(), document.text);
 }
 
 }  // namespace handloco

@@ -2,23 +2,19 @@
 
 #include <algorithm>
 #include <cassert>
-#include <cerrno>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
-#include <fstream>
 #include <initializer_list>
-#include <iterator>
 #include <limits>
 #include <optional>
 #include <set>
 #include <stdexcept>
-#include <system_error>
 #include <utility>
 
 #include "handloco/atomic_file.hpp"
 #include "handloco/feature_sets.hpp"
 #include "handloco/input_error.hpp"
+#include "handloco/json_document.hpp"
 
 namespace handloco {
 
@@ -236,11 +232,6 @@ DenseLayer read_layer(const Reader& r, const json& j, const std::string& where, 
   return layer;
 }
 
-std::size_t line_of(const std::string& text, std::size_t offset) {
-  return 1 + static_cast<std::size_t>(
-                 std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
-}
-
 }  // namespace
 
 GestureModel parse_model(const json& document, const std::string& source_name) {
@@ -317,42 +308,9 @@ GestureModel parse_model(const json& document, const std::string& source_name) {
 }
 
 GestureModel load_model(const std::filesystem::path& path) {
-  const std::string name = path.string();
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (ec && ec != std::errc::no_such_file_or_directory)
-    throw InputError(name, 0, "cannot access: " + ec.message());
-  if (!std::filesystem::exists(status)) throw InputError(name, 0, "model file not found");
-  if (std::filesystem::is_directory(status)) throw InputError(name, 0, "is a directory, not a model file");
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError(name, 0, std::string("cannot open model file: ") + std::strerror(errno));
-  const std::string text{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
-  if (file.bad()) throw InputError(name, 0, "cannot read model file");
-
-  json document;
-  try {
-    document = json::parse(text);
-  } catch (const json::parse_error& e) {
-    // e.byte counts the characters read, the offending one included.
-    const std::size_t offset = std::min(e.byte > 0 ? e.byte - 1 : 0, text.size());
-    // nlohmann's text is "[json.exception.parse_error.101] parse error at line L, column C: what";
-    // keep only "what": the line goes into InputError, the column into the message.
-    std::string what = e.what();
-    if (const auto colon = what.find(": ", what.find("parse error")); colon != std::string::npos) {
-      what = what.substr(colon + 2);
-    }
-    const std::size_t line_start = offset == 0 ? 0 : text.rfind('\n', offset - 1) + 1;  // npos + 1 == 0
-    throw InputError(name, static_cast<std::int64_t>(line_of(text, offset)),
-                     "invalid JSON at column " + std::to_string(offset - line_start + 1) + ": " + what);
-  } catch (const json::exception& e) {
-    // e.g. out_of_range.406 "number overflow parsing '1e400'", which carries no position.
-    std::string what = e.what();
-    if (const auto bracket = what.find("] "); what.starts_with("[") && bracket != std::string::npos) {
-      what = what.substr(bracket + 2);
-    }
-    throw InputError(name, 0, "invalid JSON: " + what);
-  }
-  return parse_model(document, name);
+  const JsonDocument document = read_json_document(
+      path, {.kind = "model", .access_errors = true, .syntax_error_column = true, .strip_exception_id = true});
+  return parse_model(document.json, path.string());
 }
 
 // ---------------------------------------------------------------- writing

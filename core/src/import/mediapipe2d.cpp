@@ -47,26 +47,10 @@ bool MediaPipe2dSource::next(CaptureRow& row) {
     lines_.fail("field 1 (label): " + quote_cell(cells_[0]) + " is not a label: 0 (Open), 1 (Close) or 2 (Pointer)");
   }
 
-  std::array<Eigen::Vector3d, kMediaPipeLandmarkCount> points;
-  for (std::size_t i = 0; i < kMediaPipeLandmarkCount; ++i) {
-    double xy[2];
-    for (std::size_t axis = 0; axis < 2; ++axis) {
-      const std::size_t field = 1 + 2 * i + axis;
-      const auto value = parse_finite_number(cells_[field]);
-      if (!value) {
-        lines_.fail("field " + std::to_string(field + 1) + " (" + (axis == 0 ? "x" : "y") + std::to_string(i) +
-                    "): " + quote_cell(cells_[field]) + " is not a finite number");
-      }
-      xy[axis] = *value;
-    }
-    points[i] = Eigen::Vector3d(xy[0], -xy[1], 0.0);
-  }
-
-  auto frame = mediapipe_import_frame(points, hand_, rows_ * kFramePeriodNs);
-  if (!frame) lines_.fail("degenerate hand: the wrist (0) and middle finger MCP (9) coincide");
-  row.frame = *frame;
-  row.label.assign(*label);
-  row.head.reset();
+  // Image x, y -> OpenXR X = x, Y = -y (image y points down); no depth.
+  auto points = read_mediapipe_landmarks(lines_, cells_, 1, 2);
+  for (Eigen::Vector3d& p : points) p = Eigen::Vector3d(p.x(), -p.y(), 0.0);
+  mediapipe_capture_row(lines_, points, hand_, rows_ * kFramePeriodNs, *label, row);
   ++rows_;
   return true;
 }

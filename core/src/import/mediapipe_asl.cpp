@@ -88,26 +88,10 @@ bool MediaPipeAslSource::next(CaptureRow& row) {
   const auto label = asl_letter_class(cells_[0]);
   if (!label) lines_.fail("field 1 (label): " + quote_cell(cells_[0]) + " is not a letter A-Z");
 
-  std::array<Eigen::Vector3d, kMediaPipeLandmarkCount> points;
-  for (std::size_t i = 0; i < kMediaPipeLandmarkCount; ++i) {
-    double xyz[3];
-    for (std::size_t axis = 0; axis < 3; ++axis) {
-      const std::size_t field = 2 + 3 * i + axis;
-      const auto value = parse_finite_number(cells_[field]);
-      if (!value) {
-        lines_.fail("field " + std::to_string(field + 1) + " (" + field_name(field) + "): " + quote_cell(cells_[field]) +
-                    " is not a finite number");
-      }
-      xyz[axis] = *value;
-    }
-    points[i] = Eigen::Vector3d(xyz[0], -xyz[1] * aspect_, -xyz[2]);
-  }
-
-  auto frame = mediapipe_import_frame(points, hand_, rows_ * kFramePeriodNs);
-  if (!frame) lines_.fail("degenerate hand: the wrist (0) and middle finger MCP (9) coincide");
-  row.frame = *frame;
-  row.label.assign(*label);
-  row.head.reset();
+  // Image x, y (down), z (away) -> OpenXR X = x, Y = -y * aspect, Z = -z.
+  auto points = read_mediapipe_landmarks(lines_, cells_, 2, 3);
+  for (Eigen::Vector3d& p : points) p = Eigen::Vector3d(p.x(), -p.y() * aspect_, -p.z());
+  mediapipe_capture_row(lines_, points, hand_, rows_ * kFramePeriodNs, *label, row);
   ++rows_;
   return true;
 }

@@ -1,5 +1,6 @@
 #pragma once
-// What both MediaPipe importers do once a row's landmarks are in OpenXR axes.
+// What both MediaPipe importers do with a row: read its landmark cells and,
+// once the landmarks are in OpenXR axes, make the frame.
 //
 // MediaPipe has no metric scale (image-normalised x, y; relative depth), so
 // each frame is given a nominal one: translated so that the wrist is at the
@@ -11,10 +12,15 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
+#include <string_view>
 
+#include "handloco/capture.hpp"
 #include "handloco/hand_frame.hpp"
+#include "handloco/import/text_line_reader.hpp"
 #include "handloco/layouts.hpp"
 
 namespace handloco {
@@ -28,5 +34,20 @@ inline constexpr double kImportedHandSize = 0.095;  // m
 // coincide: under a millionth of the hand's extent, no scale exists.
 std::optional<HandFrame> mediapipe_import_frame(const std::array<Eigen::Vector3d, kMediaPipeLandmarkCount>& openxr_axes,
                                                 Hand hand, std::int64_t t_ns);
+
+// The 21 landmarks of a data row as logged (image axes): `dimensions` (2 or 3)
+// numbers each from cells[first_field] on (x0, y0[, z0], x1, ...); z is 0 when
+// there are two. A cell that is not a finite number fails at the reader's line:
+// "field 4 (y1): `0.7x` is not a finite number".
+std::array<Eigen::Vector3d, kMediaPipeLandmarkCount> read_mediapipe_landmarks(const TextLineReader& lines,
+                                                                              std::span<const std::string_view> cells,
+                                                                              std::size_t first_field,
+                                                                              std::size_t dimensions);
+
+// `row` = the frame of mediapipe_import_frame(openxr_axes, hand, t_ns), class
+// `label`, no head pose; a degenerate hand fails at the reader's line.
+void mediapipe_capture_row(const TextLineReader& lines,
+                           const std::array<Eigen::Vector3d, kMediaPipeLandmarkCount>& openxr_axes, Hand hand,
+                           std::int64_t t_ns, std::string_view label, CaptureRow& row);
 
 }  // namespace handloco

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <numbers>
 #include <stdexcept>
 
@@ -36,6 +37,16 @@ Pose checked_view(const Pose& view) {
   return *v;
 }
 
+// The one of `values` whose `name_of` is `name`: the inverse of a *_name function.
+template <typename Enum>
+std::optional<Enum> enum_from_name(std::string_view name, std::initializer_list<Enum> values,
+                                   std::string_view (*name_of)(Enum)) {
+  for (Enum value : values) {
+    if (name_of(value) == name) return value;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::string_view mode_name(Mode mode) {
@@ -48,10 +59,7 @@ std::string_view mode_name(Mode mode) {
 }
 
 std::optional<Mode> mode_from_name(std::string_view name) {
-  for (Mode m : {Mode::Fixed, Mode::Translation, Mode::Rotation}) {
-    if (mode_name(m) == name) return m;
-  }
-  return std::nullopt;
+  return enum_from_name(name, {Mode::Fixed, Mode::Translation, Mode::Rotation}, mode_name);
 }
 
 std::string_view direction_name(Direction direction) {
@@ -59,10 +67,7 @@ std::string_view direction_name(Direction direction) {
 }
 
 std::optional<Direction> direction_from_name(std::string_view name) {
-  for (Direction d : {Direction::ViewpointFollowsHand, Direction::WorldFollowsHand}) {
-    if (direction_name(d) == name) return d;
-  }
-  return std::nullopt;
+  return enum_from_name(name, {Direction::ViewpointFollowsHand, Direction::WorldFollowsHand}, direction_name);
 }
 
 std::string_view rotation_frame_name(RotationFrame frame) {
@@ -70,10 +75,7 @@ std::string_view rotation_frame_name(RotationFrame frame) {
 }
 
 std::optional<RotationFrame> rotation_frame_from_name(std::string_view name) {
-  for (RotationFrame f : {RotationFrame::Tracking, RotationFrame::Reference}) {
-    if (rotation_frame_name(f) == name) return f;
-  }
-  return std::nullopt;
+  return enum_from_name(name, {RotationFrame::Tracking, RotationFrame::Reference}, rotation_frame_name);
 }
 
 std::string_view rotation_axes_name(RotationAxes axes) {
@@ -86,10 +88,7 @@ std::string_view rotation_axes_name(RotationAxes axes) {
 }
 
 std::optional<RotationAxes> rotation_axes_from_name(std::string_view name) {
-  for (RotationAxes a : {RotationAxes::Full, RotationAxes::Yaw, RotationAxes::YawPitch}) {
-    if (rotation_axes_name(a) == name) return a;
-  }
-  return std::nullopt;
+  return enum_from_name(name, {RotationAxes::Full, RotationAxes::Yaw, RotationAxes::YawPitch}, rotation_axes_name);
 }
 
 double speed_factor(double speed, double slow_speed, double fast_speed, double slow_factor, double fast_factor) {

@@ -366,8 +366,7 @@ PipelineParams parse_config(const json& doc, const std::string& source_name, std
 }
 
 PipelineParams load_config(const std::filesystem::path& path) {
-  const JsonDocument document = read_json_document(
-      path, {.kind = "config", .access_errors = false, .syntax_error_column = false, .strip_exception_id = false});
+  const JsonDocument document = read_json_document(path, "config");
   return parse_config(document.json, path.string(), document.text);
 }
 

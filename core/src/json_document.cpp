@@ -16,12 +16,12 @@ namespace handloco {
 
 using nlohmann::json;
 
-JsonDocument read_json_document(const std::filesystem::path& path, const JsonFileErrors& errors) {
+JsonDocument read_json_document(const std::filesystem::path& path, std::string_view kind_name) {
   const std::string name = path.string();
-  const std::string kind(errors.kind);
+  const std::string kind(kind_name);
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
-  if (errors.access_errors && ec && ec != std::errc::no_such_file_or_directory)
+  if (ec && ec != std::errc::no_such_file_or_directory)
     throw InputError(name, 0, "cannot access: " + ec.message());
   if (!std::filesystem::exists(status)) throw InputError(name, 0, kind + " file not found");
   if (std::filesystem::is_directory(status)) throw InputError(name, 0, "is a directory, not a " + kind + " file");
@@ -38,21 +38,19 @@ JsonDocument read_json_document(const std::filesystem::path& path, const JsonFil
     // e.byte counts the characters read, the offending one included.
     const std::size_t offset = std::min(e.byte > 0 ? e.byte - 1 : 0, text.size());
     // nlohmann's text is "[json.exception.parse_error.101] parse error at line L, column C: what";
-    // keep only "what": the line goes into InputError, the column (if wanted) into the message.
+    // keep only "what": the line goes into InputError, the column into the message.
     std::string what = e.what();
     if (const auto colon = what.find(": ", what.find("parse error")); colon != std::string::npos) {
       what = what.substr(colon + 2);
     }
     const auto line = static_cast<std::int64_t>(
         1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
-    if (!errors.syntax_error_column) throw InputError(name, line, "invalid JSON: " + what);
     const std::size_t line_start = offset == 0 ? 0 : text.rfind('\n', offset - 1) + 1;  // npos + 1 == 0
     throw InputError(name, line, "invalid JSON at column " + std::to_string(offset - line_start + 1) + ": " + what);
   } catch (const json::exception& e) {
     // e.g. out_of_range.406 "number overflow parsing '1e400'", which carries no position.
     std::string what = e.what();
-    if (const auto bracket = what.find("] ");
-        errors.strip_exception_id && what.starts_with("[") && bracket != std::string::npos) {
+    if (const auto bracket = what.find("] "); what.starts_with("[") && bracket != std::string::npos) {
       what = what.substr(bracket + 2);
     }
     throw InputError(name, 0, "invalid JSON: " + what);

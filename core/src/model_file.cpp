@@ -308,8 +308,7 @@ GestureModel parse_model(const json& document, const std::string& source_name) {
 }
 
 GestureModel load_model(const std::filesystem::path& path) {
-  const JsonDocument document = read_json_document(
-      path, {.kind = "model", .access_errors = true, .syntax_error_column = true, .strip_exception_id = true});
+  const JsonDocument document = read_json_document(path, "model");
   return parse_model(document.json, path.string());
 }
 

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "command.hpp"
-#include "handloco/atomic_file.hpp"
+#include "handloco/io/atomic_file.hpp"
 #include "handloco/render/cloud_loader.hpp"
 #include "handloco/render/pcl_reference.hpp"
 #include "handloco/render/ply_writer.hpp"

@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "command.hpp"
-#include "handloco/config.hpp"
+#include "handloco/pipe/config.hpp"
 
 namespace handloco::app {
 namespace {

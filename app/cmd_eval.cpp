@@ -8,11 +8,11 @@
 #include <vector>
 
 #include "command.hpp"
-#include "handloco/dataset.hpp"
-#include "handloco/input_error.hpp"
-#include "handloco/metrics.hpp"
-#include "handloco/model_file.hpp"
-#include "handloco/plot.hpp"
+#include "handloco/learn/dataset.hpp"
+#include "handloco/io/input_error.hpp"
+#include "handloco/learn/metrics.hpp"
+#include "handloco/pipe/model_file.hpp"
+#include "handloco/io/plot.hpp"
 
 namespace handloco::app {
 

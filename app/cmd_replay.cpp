@@ -8,11 +8,11 @@
 #include <string>
 
 #include "command.hpp"
-#include "handloco/config.hpp"
-#include "handloco/input_error.hpp"
-#include "handloco/model_file.hpp"
-#include "handloco/replay.hpp"
-#include "handloco/trajectory_plot.hpp"
+#include "handloco/pipe/config.hpp"
+#include "handloco/io/input_error.hpp"
+#include "handloco/pipe/model_file.hpp"
+#include "handloco/replay/replay.hpp"
+#include "handloco/replay/trajectory_plot.hpp"
 #ifdef HANDLOCO_HAS_RENDER
 #include "replay_render.hpp"
 #endif

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "command.hpp"
-#include "handloco/atomic_file.hpp"
+#include "handloco/io/atomic_file.hpp"
 #include "handloco/synth/demo.hpp"
 #include "handloco/synth/frames.hpp"
 #include "handloco/synth/sequence.hpp"

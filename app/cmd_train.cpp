@@ -1,4 +1,4 @@
-// handloco train: the reference recipe (core/include/handloco/trainer.hpp) on capture files.
+// handloco train: the reference recipe (core/include/handloco/learn/trainer.hpp) on capture files.
 
 #include <cmath>
 #include <cstdio>
@@ -10,13 +10,13 @@
 #include <vector>
 
 #include "command.hpp"
-#include "handloco/atomic_file.hpp"
-#include "handloco/dataset.hpp"
-#include "handloco/feature_sets.hpp"
-#include "handloco/input_error.hpp"
-#include "handloco/model_file.hpp"
-#include "handloco/plot.hpp"
-#include "handloco/trainer.hpp"
+#include "handloco/io/atomic_file.hpp"
+#include "handloco/learn/dataset.hpp"
+#include "handloco/pipe/feature_sets.hpp"
+#include "handloco/io/input_error.hpp"
+#include "handloco/pipe/model_file.hpp"
+#include "handloco/io/plot.hpp"
+#include "handloco/learn/trainer.hpp"
 
 namespace handloco::app {
 

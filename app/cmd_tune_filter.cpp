@@ -11,11 +11,11 @@
 #include <vector>
 
 #include "command.hpp"
-#include "handloco/atomic_file.hpp"
-#include "handloco/config.hpp"
-#include "handloco/filter_sweep.hpp"
-#include "handloco/input_error.hpp"
-#include "handloco/model_file.hpp"
+#include "handloco/io/atomic_file.hpp"
+#include "handloco/pipe/config.hpp"
+#include "handloco/replay/filter_sweep.hpp"
+#include "handloco/io/input_error.hpp"
+#include "handloco/pipe/model_file.hpp"
 
 namespace handloco::app {
 namespace {

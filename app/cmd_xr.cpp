@@ -5,8 +5,8 @@
 #include <memory>
 
 #include "command.hpp"
-#include "handloco/config.hpp"
-#include "handloco/model_file.hpp"
+#include "handloco/pipe/config.hpp"
+#include "handloco/pipe/model_file.hpp"
 #include "handloco/xr/xr_app.hpp"
 
 namespace handloco::app {

@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "command.hpp"
-#include "handloco/input_error.hpp"
+#include "handloco/io/input_error.hpp"
 
 int main(int argc, char** argv) {
   using namespace handloco::app;

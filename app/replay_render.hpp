@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "command.hpp"
-#include "handloco/atomic_file.hpp"
+#include "handloco/io/atomic_file.hpp"
 #include "handloco/render/cloud_loader.hpp"
 #include "handloco/vulkan/replay_frames.hpp"
 

@@ -4,12 +4,12 @@
 #include <stdexcept>
 
 #include "core/noisy_stick_hands.hpp"
-#include "handloco/atomic_file.hpp"
-#include "handloco/capture_writer.hpp"
-#include "handloco/features.hpp"
+#include "handloco/io/atomic_file.hpp"
+#include "handloco/io/capture_writer.hpp"
+#include "handloco/pipe/features.hpp"
 #include "handloco/synth/frames.hpp"
 #include "handloco/synth/output.hpp"
-#include "handloco/trainer.hpp"
+#include "handloco/learn/trainer.hpp"
 
 namespace handloco::bench {
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "handloco/dataset.hpp"
+#include "handloco/learn/dataset.hpp"
 
 namespace handloco::bench {
 

@@ -15,10 +15,10 @@
 #include <unistd.h>
 
 #include "bench_data.hpp"
-#include "handloco/capture_reader.hpp"
-#include "handloco/features.hpp"
-#include "handloco/model_file.hpp"
-#include "handloco/trainer.hpp"
+#include "handloco/io/capture_reader.hpp"
+#include "handloco/pipe/features.hpp"
+#include "handloco/pipe/model_file.hpp"
+#include "handloco/learn/trainer.hpp"
 
 namespace {
 

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "bench_data.hpp"
-#include "handloco/trainer.hpp"
+#include "handloco/learn/trainer.hpp"
 
 int main(int argc, char** argv) {
   using namespace handloco;

@@ -1,34 +1,42 @@
 # core: the pure library. Eigen and nlohmann-json only; never OpenXR, Vulkan or PCL
 # (tests/core_include_check enforces it).
+# Folders by stage; headers mirror them under include/handloco/ (docs/architecture.md).
 add_library(handloco_core
-  # capture CSV v1
-  src/capture_reader.cpp
-  src/capture_writer.cpp
-  # joint layouts and features
-  src/layouts.cpp
-  src/label_schedule.cpp
-  src/features.cpp
-  # MLP inference and the model file
-  src/mlp.cpp
-  src/model_file.cpp
-  # reading a JSON file (the model, the config)
-  src/json_document.cpp
-  # locomotion
-  src/locomotion.cpp
-  # stable gestures and comfort (issue 4)
-  src/gesture_filter.cpp
-  src/one_euro.cpp
-  src/comfort.cpp
-  src/config.cpp
-  src/gesture_metrics.cpp
-  src/filter_sweep.cpp
-  # the per-frame pipe and offline replay
-  src/pipeline.cpp
-  src/replay.cpp
-  src/replay_metrics.cpp
-  src/trajectory_writer.cpp
-  src/atomic_file.cpp
-  # importers: other hand-data formats -> capture CSV v1
+  # hand/: joints, hand frames and the joint layouts of other formats (the pipe's input)
+  src/hand/layouts.cpp
+  # pipe/: the per-frame pipe (features -> MLP -> gesture filter -> smoothing -> locomotion -> comfort),
+  # the model (GestureModel and its file) and the pipe's config file
+  src/pipe/features.cpp
+  src/pipe/mlp.cpp
+  src/pipe/gesture_filter.cpp
+  src/pipe/one_euro.cpp
+  src/pipe/locomotion.cpp
+  src/pipe/comfort.cpp
+  src/pipe/pipeline.cpp
+  src/pipe/model_file.cpp
+  src/pipe/config.cpp
+  # learn/: data sets, backprop and the reference recipe, metrics, the guided recording's labels
+  src/learn/dataset.cpp
+  src/learn/backprop.cpp
+  src/learn/trainer.cpp
+  src/learn/metrics.cpp
+  src/learn/label_schedule.cpp
+  # io/: capture CSV v1, InputError, reading JSON files, atomic outputs, PNG images and plots (stb, private)
+  src/io/capture_reader.cpp
+  src/io/capture_writer.cpp
+  src/io/json_document.cpp
+  src/io/atomic_file.cpp
+  src/io/png.cpp
+  src/io/plot.cpp
+  # replay/: offline replay of a capture through the pipe, its outputs (trajectory file and plot), its
+  # metrics, the gesture filter's measurement and sweep
+  src/replay/replay.cpp
+  src/replay/replay_metrics.cpp
+  src/replay/gesture_metrics.cpp
+  src/replay/filter_sweep.cpp
+  src/replay/trajectory_writer.cpp
+  src/replay/trajectory_plot.cpp
+  # import/: other hand-data formats -> capture CSV v1
   src/import/import_source.cpp
   src/import/text_line_reader.cpp
   src/import/mediapipe_landmarks.cpp
@@ -37,7 +45,7 @@ add_library(handloco_core
   src/import/handywork_poses.cpp
   src/import/handpose.cpp
   src/import/webxr_csv.cpp
-  # the hand-pose synthesizer (docs/synthesizer.md)
+  # synth/: the hand-pose synthesizer (docs/synthesizer.md)
   src/synth/random.cpp
   src/synth/reference_hand.cpp
   src/synth/skeleton.cpp
@@ -52,15 +60,6 @@ add_library(handloco_core
   src/synth/sequence.cpp
   src/synth/demo.cpp
   src/synth/realism.cpp
-  # training and evaluation: data sets, backprop + the reference recipe, metrics
-  src/dataset.cpp
-  src/backprop.cpp
-  src/trainer.cpp
-  src/metrics.cpp
-  # reports: PNG images and plots (stb, private)
-  src/png.cpp
-  src/plot.cpp
-  src/trajectory_plot.cpp
 )
 add_library(handloco::core ALIAS handloco_core)
 set_target_properties(handloco_core PROPERTIES EXPORT_NAME core OUTPUT_NAME handloco_core
@@ -79,3 +78,26 @@ target_include_directories(handloco_core SYSTEM PRIVATE ${HANDLOCO_STB_INCLUDE_D
 install(TARGETS handloco_core EXPORT handlocoTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/handloco DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# The headers moved into folders by stage (hand/, pipe/, learn/, io/, replay/).
+# For one release the installed package also keeps the old flat names as
+# one-line forwards, so an application that includes <handloco/locomotion.hpp>
+# still builds; the project's own code uses the new paths (these forwards
+# exist only in the install, never in the source tree). Remove after 0.2.
+set(handloco_moved_headers
+  hand:joint hand:hand_frame hand:layouts
+  pipe:features pipe:feature_sets pipe:mlp pipe:gesture_filter pipe:one_euro pipe:locomotion pipe:comfort
+  pipe:pipeline
+  learn:dataset learn:backprop learn:trainer learn:metrics learn:label_schedule
+  io:capture io:capture_reader io:capture_writer pipe:model_file pipe:config io:atomic_file io:input_error io:png
+  io:plot replay:trajectory_plot replay:trajectory_writer
+  replay:replay replay:replay_metrics replay:gesture_metrics replay:filter_sweep)
+set(forward_dir ${CMAKE_CURRENT_BINARY_DIR}/forward_headers/handloco)
+foreach(entry IN LISTS handloco_moved_headers)
+  string(REPLACE ":" ";" parts ${entry})
+  list(GET parts 0 group)
+  list(GET parts 1 name)
+  file(CONFIGURE OUTPUT ${forward_dir}/${name}.hpp CONTENT
+    "#pragma once\n// Moved to <handloco/${group}/${name}.hpp>; this forward keeps the old path for one release.\n#include \"handloco/${group}/${name}.hpp\"\n")
+endforeach()
+install(DIRECTORY ${forward_dir} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

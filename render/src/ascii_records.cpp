@@ -6,7 +6,7 @@
 #include <cstring>
 #include <limits>
 
-#include "handloco/input_error.hpp"
+#include "handloco/io/input_error.hpp"
 #include "handloco/render/header_text.hpp"
 
 namespace handloco::render {

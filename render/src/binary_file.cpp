@@ -10,7 +10,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "handloco/input_error.hpp"
+#include "handloco/io/input_error.hpp"
 
 namespace handloco::render {
 

@@ -6,7 +6,7 @@
 #include <initializer_list>
 #include <stdexcept>
 
-#include "handloco/input_error.hpp"
+#include "handloco/io/input_error.hpp"
 
 namespace handloco::render {
 

@@ -2,7 +2,7 @@
 
 #include "handloco/render/cloud_loader.hpp"
 
-#include "handloco/input_error.hpp"
+#include "handloco/io/input_error.hpp"
 #include "handloco/render/binary_file.hpp"
 #include "handloco/render/header_text.hpp"
 #include "handloco/render/pcd_header.hpp"

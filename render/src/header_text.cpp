@@ -5,7 +5,7 @@
 #include <charconv>
 #include <cstdio>
 
-#include "handloco/input_error.hpp"
+#include "handloco/io/input_error.hpp"
 
 namespace handloco::render {
 

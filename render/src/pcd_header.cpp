@@ -4,7 +4,7 @@
 
 #include <optional>
 
-#include "handloco/input_error.hpp"
+#include "handloco/io/input_error.hpp"
 #include "handloco/render/header_text.hpp"
 
 namespace handloco::render {

@@ -14,7 +14,7 @@
 #include <optional>
 #include <string>
 
-#include "handloco/input_error.hpp"
+#include "handloco/io/input_error.hpp"
 
 namespace handloco::render {
 

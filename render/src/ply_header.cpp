@@ -5,7 +5,7 @@
 #include <array>
 #include <utility>
 
-#include "handloco/input_error.hpp"
+#include "handloco/io/input_error.hpp"
 #include "handloco/render/header_text.hpp"
 
 namespace handloco::render {

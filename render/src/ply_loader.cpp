@@ -7,7 +7,7 @@
 #include <limits>
 #include <vector>
 
-#include "handloco/input_error.hpp"
+#include "handloco/io/input_error.hpp"
 #include "handloco/render/ascii_records.hpp"
 #include "handloco/render/binary_file.hpp"
 #include "handloco/render/cloud_loader.hpp"

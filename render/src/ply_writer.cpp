@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "handloco/atomic_file.hpp"
+#include "handloco/io/atomic_file.hpp"
 
 namespace handloco::render {
 

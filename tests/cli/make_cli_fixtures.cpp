@@ -8,8 +8,8 @@
 
 #include "core/noisy_stick_hands.hpp"
 #include "core/test_hands.hpp"
-#include "handloco/capture_writer.hpp"
-#include "handloco/model_file.hpp"
+#include "handloco/io/capture_writer.hpp"
+#include "handloco/pipe/model_file.hpp"
 
 using namespace handloco;
 

@@ -17,7 +17,7 @@
 
 #include "core/gesture_sequences.hpp"
 #include "core/test_hands.hpp"
-#include "handloco/capture_writer.hpp"
+#include "handloco/io/capture_writer.hpp"
 
 using namespace handloco;
 

@@ -11,7 +11,8 @@ endfunction()
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
-foreach(required IN ITEMS bin/handloco include/handloco/locomotion.hpp include/handloco/model_file.hpp)
+foreach(required IN ITEMS bin/handloco include/handloco/pipe/locomotion.hpp include/handloco/pipe/model_file.hpp
+    include/handloco/locomotion.hpp)  # the last: the old flat path's forward
   if(NOT EXISTS ${prefix}/${required})
     message(FATAL_ERROR "install is missing ${required}")
   endif()

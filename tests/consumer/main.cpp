@@ -1,10 +1,12 @@
 // An outside application using the installed handloco::core: builds a tiny
 // model in code, classifies one frame and moves a viewpoint with it.
 
-#include <handloco/features.hpp>
-#include <handloco/locomotion.hpp>
-#include <handloco/model_file.hpp>
-#include <handloco/pipeline.hpp>
+#include <handloco/pipe/features.hpp>
+#include <handloco/pipe/locomotion.hpp>
+#include <handloco/pipe/model_file.hpp>
+#include <handloco/pipe/pipeline.hpp>
+// The flat path of releases before the stage folders: an installed one-line forward (one release).
+#include <handloco/capture_reader.hpp>
 
 #include <cstdio>
 

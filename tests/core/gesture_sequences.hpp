@@ -20,8 +20,8 @@
 #include <vector>
 
 #include "core/test_hands.hpp"
-#include "handloco/capture.hpp"
-#include "handloco/config.hpp"
+#include "handloco/io/capture.hpp"
+#include "handloco/pipe/config.hpp"
 
 namespace handloco::test {
 

@@ -18,8 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "handloco/capture.hpp"
-#include "handloco/hand_frame.hpp"
+#include "handloco/io/capture.hpp"
+#include "handloco/hand/hand_frame.hpp"
 
 namespace handloco::test {
 

@@ -16,10 +16,10 @@
 #include <vector>
 
 #include "core/shared_data.hpp"
-#include "handloco/capture.hpp"
-#include "handloco/capture_reader.hpp"
-#include "handloco/capture_writer.hpp"
-#include "handloco/input_error.hpp"
+#include "handloco/io/capture.hpp"
+#include "handloco/io/capture_reader.hpp"
+#include "handloco/io/capture_writer.hpp"
+#include "handloco/io/input_error.hpp"
 #include "support/test_output.hpp"
 
 namespace handloco {

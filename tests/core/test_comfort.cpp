@@ -6,7 +6,7 @@
 //
 // Conventions as in test_locomotion.cpp: +X right, +Y up, -Z forward.
 
-#include "handloco/comfort.hpp"
+#include "handloco/pipe/comfort.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,8 +15,8 @@
 #include <numbers>
 
 #include "core/test_hands.hpp"
-#include "handloco/locomotion.hpp"
-#include "handloco/pipeline.hpp"
+#include "handloco/pipe/locomotion.hpp"
+#include "handloco/pipe/pipeline.hpp"
 
 namespace handloco {
 namespace {

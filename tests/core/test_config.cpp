@@ -3,14 +3,14 @@
 // unknown keys, wrong types and out-of-range values are errors naming the
 // file, the line and the key path.
 
-#include "handloco/config.hpp"
+#include "handloco/pipe/config.hpp"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "handloco/input_error.hpp"
+#include "handloco/io/input_error.hpp"
 #include "support/test_output.hpp"
 
 namespace handloco {

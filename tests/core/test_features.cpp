@@ -1,8 +1,8 @@
 // The feature pipeline: wrist frame, mirroring, sign rule, paper168 extraction,
 // status codes, and no heap allocation per frame.
 
-#include "handloco/capture_reader.hpp"
-#include "handloco/features.hpp"
+#include "handloco/io/capture_reader.hpp"
+#include "handloco/pipe/features.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -3,7 +3,7 @@
 // (a 0.5 s dropout while the hand moved 20 cm must not move the view) and
 // handedness (left, right, either).
 
-#include "handloco/gesture_filter.hpp"
+#include "handloco/pipe/gesture_filter.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,10 +16,10 @@
 
 #include "core/gesture_sequences.hpp"
 #include "core/test_hands.hpp"
-#include "handloco/capture_writer.hpp"
-#include "handloco/config.hpp"
-#include "handloco/pipeline.hpp"
-#include "handloco/replay.hpp"
+#include "handloco/io/capture_writer.hpp"
+#include "handloco/pipe/config.hpp"
+#include "handloco/pipe/pipeline.hpp"
+#include "handloco/replay/replay.hpp"
 #include "support/test_output.hpp"
 
 namespace handloco {

@@ -4,7 +4,7 @@
 // (tests/core/gesture_sequences.hpp, with the filter set for the hand-built
 // model: test::hand_built_config()), through `run_replay`'s summary.
 
-#include "handloco/gesture_metrics.hpp"
+#include "handloco/replay/gesture_metrics.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,11 +12,11 @@
 #include <iostream>
 
 #include "core/gesture_sequences.hpp"
-#include "handloco/capture_writer.hpp"
-#include "handloco/config.hpp"
-#include "handloco/filter_sweep.hpp"
-#include "handloco/input_error.hpp"
-#include "handloco/replay.hpp"
+#include "handloco/io/capture_writer.hpp"
+#include "handloco/pipe/config.hpp"
+#include "handloco/replay/filter_sweep.hpp"
+#include "handloco/io/input_error.hpp"
+#include "handloco/replay/replay.hpp"
 #include "support/test_output.hpp"
 
 namespace handloco {

@@ -5,9 +5,9 @@
 
 #include <Eigen/Geometry>
 
-#include "handloco/hand_frame.hpp"
-#include "handloco/layouts.hpp"
-#include "handloco/model_file.hpp"
+#include "handloco/hand/hand_frame.hpp"
+#include "handloco/hand/layouts.hpp"
+#include "handloco/pipe/model_file.hpp"
 
 namespace handloco::test {
 

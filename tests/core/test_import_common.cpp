@@ -13,8 +13,8 @@
 #include <string>
 
 #include "core/test_import_files.hpp"
-#include "handloco/capture_reader.hpp"
-#include "handloco/capture_writer.hpp"
+#include "handloco/io/capture_reader.hpp"
+#include "handloco/io/capture_writer.hpp"
 #include "handloco/import/import_source.hpp"
 #include "handloco/import/text_line_reader.hpp"
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "handloco/import/import_source.hpp"
-#include "handloco/input_error.hpp"
+#include "handloco/io/input_error.hpp"
 #include "support/test_output.hpp"
 
 namespace handloco::test {

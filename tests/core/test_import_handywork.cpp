@@ -20,7 +20,7 @@
 
 #include "core/shared_data.hpp"
 #include "core/test_import_files.hpp"
-#include "handloco/capture_reader.hpp"
+#include "handloco/io/capture_reader.hpp"
 #include "handloco/import/handpose.hpp"
 #include "handloco/import/handywork_poses.hpp"
 #include "handloco/import/webxr_csv.hpp"

@@ -17,8 +17,8 @@
 
 #include "core/shared_data.hpp"
 #include "core/test_import_files.hpp"
-#include "handloco/capture_reader.hpp"
-#include "handloco/features.hpp"
+#include "handloco/io/capture_reader.hpp"
+#include "handloco/pipe/features.hpp"
 #include "handloco/import/mediapipe2d.hpp"
 #include "handloco/import/mediapipe_asl.hpp"
 #include "handloco/import/mediapipe_landmarks.hpp"

@@ -6,7 +6,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "handloco/label_schedule.hpp"
+#include "handloco/learn/label_schedule.hpp"
 
 namespace handloco {
 namespace {

@@ -1,7 +1,7 @@
 // Joint layouts: the Oculus-24, WebXR-25 and MediaPipe-21 tables and conversions.
 
-#include "handloco/capture_reader.hpp"
-#include "handloco/layouts.hpp"
+#include "handloco/io/capture_reader.hpp"
+#include "handloco/hand/layouts.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -7,7 +7,7 @@
 // written (w, x, y, z). A rotation by θ about unit axis a is
 // (cos θ/2, sin θ/2 · a). c15 = cos 15°, s15 = sin 15°, h = √½.
 
-#include "handloco/locomotion.hpp"
+#include "handloco/pipe/locomotion.hpp"
 
 #include <gtest/gtest.h>
 

@@ -22,8 +22,8 @@
 
 #include "core/gesture_sequences.hpp"
 #include "core/test_hands.hpp"
-#include "handloco/config.hpp"
-#include "handloco/pipeline.hpp"
+#include "handloco/pipe/config.hpp"
+#include "handloco/pipe/pipeline.hpp"
 
 namespace handloco {
 namespace {

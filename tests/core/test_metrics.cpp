@@ -5,7 +5,7 @@
 #include <regex>
 #include <stdexcept>
 
-#include "handloco/metrics.hpp"
+#include "handloco/learn/metrics.hpp"
 
 using namespace handloco;
 

@@ -13,8 +13,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "handloco/mlp.hpp"
-#include "handloco/model_file.hpp"
+#include "handloco/pipe/mlp.hpp"
+#include "handloco/pipe/model_file.hpp"
 #include "support/allocation_counter.hpp"
 
 using handloco::test::AllocationCounter;

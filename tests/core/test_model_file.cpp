@@ -14,8 +14,8 @@
 #include <sstream>
 #include <string>
 
-#include "handloco/input_error.hpp"
-#include "handloco/model_file.hpp"
+#include "handloco/io/input_error.hpp"
+#include "handloco/pipe/model_file.hpp"
 #include "support/test_output.hpp"
 
 namespace handloco {

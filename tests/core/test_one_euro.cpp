@@ -2,7 +2,7 @@
 // values, its adaptivity, the quaternion version on the geodesic, and the
 // residual jitter of a noisy stick-hand fist through the pipe, smoothed vs raw.
 
-#include "handloco/one_euro.hpp"
+#include "handloco/pipe/one_euro.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@
 
 #include "core/gesture_sequences.hpp"
 #include "core/test_hands.hpp"
-#include "handloco/pipeline.hpp"
+#include "handloco/pipe/pipeline.hpp"
 
 namespace handloco {
 namespace {

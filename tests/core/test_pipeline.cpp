@@ -10,12 +10,12 @@
 
 #include "core/shared_data.hpp"
 #include "core/test_hands.hpp"
-#include "handloco/capture_reader.hpp"
-#include "handloco/capture_writer.hpp"
-#include "handloco/input_error.hpp"
-#include "handloco/pipeline.hpp"
-#include "handloco/replay.hpp"
-#include "handloco/trajectory_writer.hpp"
+#include "handloco/io/capture_reader.hpp"
+#include "handloco/io/capture_writer.hpp"
+#include "handloco/io/input_error.hpp"
+#include "handloco/pipe/pipeline.hpp"
+#include "handloco/replay/replay.hpp"
+#include "handloco/replay/trajectory_writer.hpp"
 #include "support/test_output.hpp"
 
 namespace handloco {

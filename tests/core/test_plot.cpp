@@ -10,9 +10,9 @@
 #include <set>
 #include <stdexcept>
 
-#include "handloco/input_error.hpp"
-#include "handloco/plot.hpp"
-#include "handloco/png.hpp"
+#include "handloco/io/input_error.hpp"
+#include "handloco/io/plot.hpp"
+#include "handloco/io/png.hpp"
 #include "support/test_output.hpp"
 
 // The decoder only lives in this test: the library writes PNGs, it never reads them.

@@ -20,8 +20,8 @@
 
 #include "core/shared_data.hpp"
 #include "core/test_hands.hpp"
-#include "handloco/capture_reader.hpp"
-#include "handloco/features.hpp"
+#include "handloco/io/capture_reader.hpp"
+#include "handloco/pipe/features.hpp"
 #include "support/allocation_counter.hpp"
 
 namespace handloco {

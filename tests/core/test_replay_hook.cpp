@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "core/test_hands.hpp"
-#include "handloco/capture_writer.hpp"
-#include "handloco/replay.hpp"
+#include "handloco/io/capture_writer.hpp"
+#include "handloco/replay/replay.hpp"
 #include "support/test_output.hpp"
 
 namespace handloco {

@@ -20,8 +20,8 @@
 #include <vector>
 
 #include "core/shared_data.hpp"
-#include "handloco/capture_reader.hpp"
-#include "handloco/features.hpp"
+#include "handloco/io/capture_reader.hpp"
+#include "handloco/pipe/features.hpp"
 #include "handloco/synth/kinematics.hpp"
 #include "handloco/synth/reference_hand.hpp"
 

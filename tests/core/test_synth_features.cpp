@@ -5,8 +5,8 @@
 
 #include <vector>
 
-#include "handloco/features.hpp"
-#include "handloco/layouts.hpp"
+#include "handloco/pipe/features.hpp"
+#include "handloco/hand/layouts.hpp"
 #include "handloco/synth/frames.hpp"
 #include "handloco/synth/sequence.hpp"
 

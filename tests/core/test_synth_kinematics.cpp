@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "core/test_synth_helpers.hpp"
-#include "handloco/features.hpp"
+#include "handloco/pipe/features.hpp"
 #include "handloco/synth/arm_pose.hpp"
 #include "handloco/synth/gestures.hpp"
 #include "handloco/synth/random.hpp"

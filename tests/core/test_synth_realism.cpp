@@ -14,7 +14,7 @@
 #include <sstream>
 
 #include "core/shared_data.hpp"
-#include "handloco/capture_reader.hpp"
+#include "handloco/io/capture_reader.hpp"
 #include "handloco/synth/kinematics.hpp"
 #include "handloco/synth/random.hpp"
 #include "handloco/synth/realism.hpp"

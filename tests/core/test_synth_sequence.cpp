@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "core/test_synth_helpers.hpp"
-#include "handloco/capture_reader.hpp"
+#include "handloco/io/capture_reader.hpp"
 #include "handloco/synth/demo.hpp"
 #include "handloco/synth/frames.hpp"
 #include "handloco/synth/sequence.hpp"

@@ -13,11 +13,11 @@
 #include <stdexcept>
 
 #include "core/noisy_stick_hands.hpp"
-#include "handloco/backprop.hpp"
-#include "handloco/capture_writer.hpp"
-#include "handloco/dataset.hpp"
-#include "handloco/input_error.hpp"
-#include "handloco/trainer.hpp"
+#include "handloco/learn/backprop.hpp"
+#include "handloco/io/capture_writer.hpp"
+#include "handloco/learn/dataset.hpp"
+#include "handloco/io/input_error.hpp"
+#include "handloco/learn/trainer.hpp"
 #include "support/test_output.hpp"
 
 using namespace handloco;

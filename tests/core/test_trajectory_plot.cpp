@@ -7,9 +7,9 @@
 #include <fstream>
 #include <string>
 
-#include "handloco/input_error.hpp"
-#include "handloco/trajectory_plot.hpp"
-#include "handloco/trajectory_writer.hpp"
+#include "handloco/io/input_error.hpp"
+#include "handloco/replay/trajectory_plot.hpp"
+#include "handloco/replay/trajectory_writer.hpp"
 #include "support/test_output.hpp"
 
 using namespace handloco;

@@ -1,7 +1,7 @@
 #include <string>
 
 #include "fuzz_entries.hpp"
-#include "handloco/input_error.hpp"
+#include "handloco/io/input_error.hpp"
 #include "handloco/render/cloud_loader.hpp"
 
 namespace handloco::fuzz {

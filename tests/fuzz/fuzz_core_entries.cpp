@@ -2,10 +2,10 @@
 #include <string>
 
 #include "fuzz_entries.hpp"
-#include "handloco/capture_reader.hpp"
-#include "handloco/config.hpp"
-#include "handloco/input_error.hpp"
-#include "handloco/model_file.hpp"
+#include "handloco/io/capture_reader.hpp"
+#include "handloco/pipe/config.hpp"
+#include "handloco/io/input_error.hpp"
+#include "handloco/pipe/model_file.hpp"
 
 namespace handloco::fuzz {
 

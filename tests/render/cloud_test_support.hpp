@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "handloco/input_error.hpp"
+#include "handloco/io/input_error.hpp"
 #include "handloco/render/point_cloud.hpp"
 #include "support/test_output.hpp"
 

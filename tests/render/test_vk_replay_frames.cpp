@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "core/test_hands.hpp"
-#include "handloco/capture_writer.hpp"
-#include "handloco/replay.hpp"
+#include "handloco/io/capture_writer.hpp"
+#include "handloco/replay/replay.hpp"
 #include "handloco/vulkan/replay_frames.hpp"
 #include "render/vk_test_support.hpp"
 #include "support/png_reader.hpp"

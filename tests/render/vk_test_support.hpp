@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "handloco/png.hpp"
+#include "handloco/io/png.hpp"
 #include "handloco/vulkan/renderer.hpp"
 
 namespace handloco::vulkan::testing {

@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "handloco/png.hpp"
+#include "handloco/io/png.hpp"
 
 namespace handloco::test {
 

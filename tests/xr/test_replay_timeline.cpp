@@ -8,7 +8,7 @@
 #include <string>
 
 #include "capture_timeline.hpp"
-#include "handloco/capture.hpp"
+#include "handloco/io/capture.hpp"
 #include "support/test_output.hpp"
 
 using namespace handloco;

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "handloco/png.hpp"
+#include "handloco/io/png.hpp"
 #include "support/png_reader.hpp"
 #include "xr_app_support.hpp"
 

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "handloco/capture_reader.hpp"
-#include "handloco/label_schedule.hpp"
+#include "handloco/io/capture_reader.hpp"
+#include "handloco/learn/label_schedule.hpp"
 #include "xr_app_support.hpp"
 #include "xr_run.hpp"
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <map>
 
-#include "handloco/capture_reader.hpp"
+#include "handloco/io/capture_reader.hpp"
 
 namespace handloco::replay_runtime {
 namespace {

@@ -21,7 +21,7 @@
 #include <optional>
 #include <vector>
 
-#include "handloco/hand_frame.hpp"
+#include "handloco/hand/hand_frame.hpp"
 
 namespace handloco::replay_runtime {
 

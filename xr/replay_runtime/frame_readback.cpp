@@ -9,7 +9,7 @@
 #include <exception>
 #include <string>
 
-#include "handloco/png.hpp"
+#include "handloco/io/png.hpp"
 #include "runtime.hpp"
 
 namespace handloco::replay_runtime {

@@ -23,9 +23,9 @@
 #include <optional>
 #include <thread>
 
-#include "handloco/capture_writer.hpp"
-#include "handloco/input_error.hpp"
-#include "handloco/trajectory_writer.hpp"
+#include "handloco/io/capture_writer.hpp"
+#include "handloco/io/input_error.hpp"
+#include "handloco/replay/trajectory_writer.hpp"
 #include "xr_check.hpp"
 #include "xr_eye_renderer.hpp"
 #include "xr_swapchain.hpp"

@@ -10,8 +10,8 @@
 #include <memory>
 #include <string>
 
-#include "handloco/label_schedule.hpp"
-#include "handloco/pipeline.hpp"
+#include "handloco/learn/label_schedule.hpp"
+#include "handloco/pipe/pipeline.hpp"
 #include "handloco/vulkan/renderer.hpp"
 #include "handloco/xr/xr_app.hpp"
 #include "openxr_vulkan.hpp"

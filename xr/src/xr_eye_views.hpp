@@ -6,7 +6,7 @@
 #include <array>
 #include <vector>
 
-#include "handloco/hand_frame.hpp"
+#include "handloco/hand/hand_frame.hpp"
 #include "handloco/vulkan/camera.hpp"
 #include "openxr_vulkan.hpp"
 

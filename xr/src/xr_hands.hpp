@@ -7,7 +7,7 @@
 
 #include <array>
 
-#include "handloco/hand_frame.hpp"
+#include "handloco/hand/hand_frame.hpp"
 #include "xr_session.hpp"
 
 namespace handloco::xr {

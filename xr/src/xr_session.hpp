@@ -7,7 +7,7 @@
 
 #include <optional>
 
-#include "handloco/hand_frame.hpp"
+#include "handloco/hand/hand_frame.hpp"
 #include "xr_instance.hpp"
 
 namespace handloco::xr {

@@ -14,7 +14,7 @@
 #include <system_error>
 
 #include "handloco/import/handywork_poses.hpp"
-#include "handloco/input_error.hpp"
+#include "handloco/io/input_error.hpp"
 
 namespace handloco {
 

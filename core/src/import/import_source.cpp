@@ -7,12 +7,12 @@
 #include <system_error>
 #include <utility>
 
-#include "handloco/capture_writer.hpp"
+#include "handloco/io/capture_writer.hpp"
 #include "handloco/import/handpose.hpp"
 #include "handloco/import/mediapipe2d.hpp"
 #include "handloco/import/mediapipe_asl.hpp"
 #include "handloco/import/webxr_csv.hpp"
-#include "handloco/input_error.hpp"
+#include "handloco/io/input_error.hpp"
 
 namespace handloco {
 

@@ -7,7 +7,7 @@
 #include <istream>
 #include <system_error>
 
-#include "handloco/input_error.hpp"
+#include "handloco/io/input_error.hpp"
 
 namespace handloco {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "handloco/features.hpp"
+#include "handloco/pipe/features.hpp"
 
 namespace handloco::synth {
 

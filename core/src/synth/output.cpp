@@ -4,7 +4,7 @@
 
 #include <system_error>
 
-#include "handloco/capture_writer.hpp"
+#include "handloco/io/capture_writer.hpp"
 
 namespace handloco::synth {
 

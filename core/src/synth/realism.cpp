@@ -4,7 +4,7 @@
 
 #include <stdexcept>
 
-#include "handloco/features.hpp"
+#include "handloco/pipe/features.hpp"
 #include "handloco/synth/kinematics.hpp"
 #include "handloco/synth/reference_hand.hpp"
 

@@ -26,7 +26,7 @@
 #include <vector>
 
 #include "handloco/import/import_source.hpp"
-#include "handloco/layouts.hpp"
+#include "handloco/hand/layouts.hpp"
 
 namespace handloco {
 

@@ -13,7 +13,7 @@
 #include <array>
 #include <string_view>
 
-#include "handloco/layouts.hpp"
+#include "handloco/hand/layouts.hpp"
 
 namespace handloco {
 

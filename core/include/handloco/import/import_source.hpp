@@ -14,8 +14,8 @@
 #include <string>
 #include <string_view>
 
-#include "handloco/capture.hpp"
-#include "handloco/hand_frame.hpp"
+#include "handloco/io/capture.hpp"
+#include "handloco/hand/hand_frame.hpp"
 
 namespace handloco {
 

@@ -27,7 +27,7 @@
 #include <string_view>
 
 #include "handloco/import/import_source.hpp"
-#include "handloco/layouts.hpp"
+#include "handloco/hand/layouts.hpp"
 #include "handloco/import/text_line_reader.hpp"
 
 namespace handloco {

@@ -36,7 +36,7 @@
 
 #include "handloco/import/import_source.hpp"
 #include "handloco/import/text_line_reader.hpp"
-#include "handloco/layouts.hpp"
+#include "handloco/hand/layouts.hpp"
 
 namespace handloco {
 

@@ -18,10 +18,10 @@
 #include <span>
 #include <string_view>
 
-#include "handloco/capture.hpp"
-#include "handloco/hand_frame.hpp"
+#include "handloco/io/capture.hpp"
+#include "handloco/hand/hand_frame.hpp"
 #include "handloco/import/text_line_reader.hpp"
-#include "handloco/layouts.hpp"
+#include "handloco/hand/layouts.hpp"
 
 namespace handloco {
 

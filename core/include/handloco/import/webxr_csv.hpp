@@ -25,7 +25,7 @@
 
 #include "handloco/import/import_source.hpp"
 #include "handloco/import/text_line_reader.hpp"
-#include "handloco/layouts.hpp"
+#include "handloco/hand/layouts.hpp"
 
 namespace handloco {
 

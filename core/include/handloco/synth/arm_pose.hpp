@@ -10,7 +10,7 @@
 
 #include <Eigen/Geometry>
 
-#include "handloco/hand_frame.hpp"
+#include "handloco/hand/hand_frame.hpp"
 
 namespace handloco::synth {
 

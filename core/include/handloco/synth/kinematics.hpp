@@ -11,7 +11,7 @@
 
 #include <array>
 
-#include "handloco/hand_frame.hpp"
+#include "handloco/hand/hand_frame.hpp"
 #include "handloco/synth/hand_pose.hpp"
 #include "handloco/synth/skeleton.hpp"
 

@@ -8,7 +8,7 @@
 #include <map>
 #include <string>
 
-#include "handloco/capture.hpp"
+#include "handloco/io/capture.hpp"
 #include "handloco/synth/gestures.hpp"
 
 namespace handloco::synth {

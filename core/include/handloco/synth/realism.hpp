@@ -5,7 +5,7 @@
 
 #include <cstddef>
 
-#include "handloco/hand_frame.hpp"
+#include "handloco/hand/hand_frame.hpp"
 #include "handloco/synth/gestures.hpp"
 
 namespace handloco::synth {

@@ -18,7 +18,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "handloco/joint.hpp"
+#include "handloco/hand/joint.hpp"
 
 namespace handloco::synth {
 

@@ -6,7 +6,7 @@
 #include <array>
 #include <cstdint>
 
-#include "handloco/hand_frame.hpp"
+#include "handloco/hand/hand_frame.hpp"
 
 namespace handloco::synth {
 

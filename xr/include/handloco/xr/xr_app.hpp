@@ -10,9 +10,9 @@
 #include <filesystem>
 #include <string>
 
-#include "handloco/label_schedule.hpp"
-#include "handloco/model_file.hpp"
-#include "handloco/pipeline.hpp"
+#include "handloco/learn/label_schedule.hpp"
+#include "handloco/pipe/model_file.hpp"
+#include "handloco/pipe/pipeline.hpp"
 
 namespace handloco::xr {
 

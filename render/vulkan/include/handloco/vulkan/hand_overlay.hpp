@@ -7,9 +7,9 @@
 #include <utility>
 #include <vector>
 
-#include "handloco/hand_frame.hpp"
-#include "handloco/locomotion.hpp"
-#include "handloco/png.hpp"
+#include "handloco/hand/hand_frame.hpp"
+#include "handloco/pipe/locomotion.hpp"
+#include "handloco/io/png.hpp"
 
 namespace handloco::vulkan {
 

@@ -16,7 +16,7 @@
 #include <string_view>
 #include <vector>
 
-#include "handloco/png.hpp"
+#include "handloco/io/png.hpp"
 #include "handloco/render/point_cloud.hpp"
 #include "handloco/vulkan/camera.hpp"
 #include "handloco/vulkan/hand_overlay.hpp"

@@ -13,7 +13,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "handloco/replay.hpp"
+#include "handloco/replay/replay.hpp"
 #include "handloco/vulkan/renderer.hpp"
 
 namespace handloco::vulkan {

@@ -1,0 +1,194 @@
+#pragma once
+// The per-frame pipe for one operator:
+//   HandFrame → features → classifier (MLP) → gesture filter → mode
+//   wrist → One Euro smoothing → locomotion (gain, axes, pivot) → comfort → view.
+// `handloco replay` and `handloco xr` both drive Pipeline::step, which is what
+// makes a replay a faithful test of the headset path.
+//
+// Handedness: the locomotion hand is left, right or either. With `either`
+// both hands are classified and filtered every step; the first whose filter
+// ENGAGES a mode (an onset, not a mode it was already in) while no hand holds
+// locomotion takes it and holds it until it has been in Fixed for
+// handover_ms; the other hand is ignored by locomotion (free for the robot).
+//
+// Time comes from the frames (t_ns). dt = t − t_prev clamped to
+// [0, timing.max_frame_gap_ms]; a larger forward gap counts as a tracking
+// loss (the filter suspends its mode, locomotion re-anchors, smoothing
+// resets), so a clock that repeats or jumps never moves the view by itself.
+//
+// PipelineParams{} is the bare reference pipe (argmax rule, raw wrist, no
+// caps); the recommended settings are config.hpp's default_config(), which is
+// what `handloco replay` uses unless told otherwise.
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "handloco/pipe/comfort.hpp"
+#include "handloco/pipe/features.hpp"
+#include "handloco/pipe/gesture_filter.hpp"
+#include "handloco/hand/hand_frame.hpp"
+#include "handloco/pipe/locomotion.hpp"
+#include "handloco/pipe/model_file.hpp"
+#include "handloco/pipe/one_euro.hpp"
+
+namespace handloco {
+
+// Which of a model's outputs mean fist, pointing and unknown. A model used for
+// locomotion must name all three classes (other extra classes act as unknown).
+struct GestureClasses {
+  int fist = -1;
+  int pointing = -1;
+  int unknown = -1;
+
+  // Throws InputError(source_name, 0, ...) if a class is missing.
+  static GestureClasses of(const GestureModel& model, const std::string& source_name);
+};
+
+// The gesture → mode rule of the reference design: fist → translation,
+// pointing → rotation, anything else → fixed.
+Mode mode_for_gesture(int gesture, const GestureClasses& classes);
+
+// The locomotion hand: left, right, or either (the first to engage holds it).
+// A Hand converts to the choice of that hand.
+class HandChoice {
+ public:
+  constexpr HandChoice(Hand hand) : value_(static_cast<std::uint8_t>(hand)) {}  // implicit: a hand is a choice
+  static constexpr HandChoice either() { return HandChoice(kEither); }
+
+  constexpr bool is_either() const { return value_ == kEither; }
+  constexpr bool allows(Hand hand) const { return is_either() || value_ == static_cast<std::uint8_t>(hand); }
+  // The one hand, or nullopt for either.
+  constexpr std::optional<Hand> only() const {
+    if (is_either()) return std::nullopt;
+    return static_cast<Hand>(value_);
+  }
+  friend constexpr bool operator==(HandChoice, HandChoice) = default;
+
+ private:
+  static constexpr std::uint8_t kEither = 2;
+  constexpr explicit HandChoice(std::uint8_t value) : value_(value) {}
+  std::uint8_t value_;
+};
+
+std::string_view hand_choice_name(HandChoice choice);  // "left", "right", "either"
+std::optional<HandChoice> hand_choice_from_name(std::string_view name);
+
+struct TimingParams {
+  double max_frame_gap_ms = 100.0;  // > 0: a longer gap is a tracking loss
+};
+
+struct PipelineParams {
+  LocomotionParams locomotion{};
+  GestureFilterParams filter{};     // disabled: the argmax rule
+  PoseSmoothingParams smoothing{};  // disabled: the raw wrist
+  ComfortParams comfort{};          // disabled: no caps, no vignette
+  TimingParams timing{};
+  HandChoice hand = Hand::Right;    // for the two-hand step()
+  double handover_ms = 1000.0;      // >= 0: with `either`, how long a released hand still holds
+  // Treat a wrist whose position or orientation is valid but not TRACKED (the
+  // runtime inferred it) as a low-confidence frame for the quality gate.
+  bool untracked_wrist_is_low_confidence = false;
+};
+
+// Throws std::invalid_argument for any parameter out of range (each stage's validate()).
+void validate(const PipelineParams& params);
+
+// One hand's view of a step.
+struct HandStep {
+  bool present = false;                  // a frame of this hand came in
+  FeatureStatus features = FeatureStatus::HandInactive;
+  bool classified = false;               // false: features not Ok; probabilities unset
+  std::array<float, 3> probabilities{};  // p_fist, p_pointing, p_unknown
+  int gesture = -1;                      // argmax class index into the model's classes
+  GestureDecision decision{};            // its gesture filter's output
+};
+
+struct StepResult {
+  // The locomotion hand's classification (with `either`: the holder, or the
+  // last holder, or the right hand before anyone held).
+  Hand hand = Hand::Right;
+  FeatureStatus features = FeatureStatus::HandInactive;
+  bool classified = false;                 // false: features not Ok; probabilities unset
+  std::array<float, 3> probabilities{};    // p_fist, p_pointing, p_unknown
+  int gesture = -1;                        // argmax class index into the model's classes
+  Mode raw_mode = Mode::Fixed;             // the argmax rule on this frame (what --no-filter applies)
+  FilterState filter_state = FilterState::Idle;
+  Mode mode = Mode::Fixed;                 // the mode locomotion applied
+  bool reanchored = false;                 // locomotion took new anchors this frame
+  std::optional<Hand> holder;              // with `either`: the hand holding locomotion
+  Pose view;                               // world-from-tracking after this frame, as displayed
+  Eigen::Vector3d pivot = Eigen::Vector3d::Zero();  // rotation pivot (tracking): the head, or the origin
+  double linear_speed_mps = 0.0;           // of the pivot in the world, this frame
+  double angular_speed_dps = 0.0;
+  double vignette = 0.0;                   // 0..1, for the renderer
+  bool comfort_limited = false;            // a comfort cap changed this frame's motion
+  std::array<HandStep, 2> hands{};         // indexed by Hand
+};
+
+// A frame of one hand plus what the runtime says about it.
+struct HandInput {
+  const HandFrame* frame = nullptr;  // null: no frame of this hand this step
+  bool low_confidence = false;       // the runtime's own low-confidence flag
+};
+
+struct StepInput {
+  HandInput left;
+  HandInput right;
+  const Pose* head = nullptr;  // head (view) pose in TRACKING space; null: unknown
+};
+
+class Pipeline {
+ public:
+  // Copies the model: the pipeline owns its inference scratch space. Throws
+  // InputError for a model without the three classes, std::invalid_argument
+  // for bad params.
+  Pipeline(GestureModel model, const std::string& model_name, PipelineParams params = {},
+           Pose initial_view = {});
+
+  // One step with both hands' frames (either may be null, not both: throws
+  // std::invalid_argument), the head pose in tracking space (may be null).
+  // Handedness as configured. No allocation.
+  const StepResult& step(const StepInput& input);
+  const StepResult& step(const HandFrame* left, const HandFrame* right, const Pose* head = nullptr);
+  // The locomotion hand's frame alone, whichever side it is (no handedness
+  // arbitration): the single-hand pipe of the reference design.
+  const StepResult& step(const HandFrame& frame, const Pose* head = nullptr);
+
+  const StepResult& last() const { return result_; }
+  const GestureModel& model() const { return model_; }
+  const PipelineParams& params() const { return params_; }
+
+ private:
+  struct Channel {
+    GestureFilter filter;
+    Mode previous_mode = Mode::Fixed;
+  };
+  void classify(const HandInput& input, Hand hand, std::int64_t t_ns);
+  void drive(Hand hand, const HandFrame* frame, const Pose* head, std::int64_t t_ns, bool arbitrated);
+  std::optional<Hand> arbitrate(double dt_ms);
+
+  GestureModel model_;
+  GestureClasses classes_;
+  FeatureExtractor features_;
+  PipelineParams params_;
+  std::array<Channel, 2> channels_;
+  LocomotionController locomotion_;
+  PoseSmoother smoother_;
+  ComfortLimiter comfort_;
+  std::vector<float> feature_buffer_;
+  std::vector<float> probability_buffer_;
+  std::optional<std::int64_t> previous_t_ns_;
+  std::optional<Hand> holder_;
+  double holder_fixed_ms_ = 0.0;
+  std::optional<Hand> driven_;  // the hand whose wrist locomotion followed last
+  StepResult result_;
+};
+
+// The wrist joint's pose in tracking space, in double precision.
+Pose wrist_pose(const HandFrame& frame);
+
+}  // namespace handloco

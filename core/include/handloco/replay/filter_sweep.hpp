@@ -1,0 +1,74 @@
+#pragma once
+// Choosing the gesture filter's parameters by measurement: classify labelled
+// captures once, then run the filter with every combination of a grid of
+// parameters over the same per-frame evidence and score each with the
+// label-based measures (gesture_metrics.hpp). `handloco tune-filter` drives it.
+//
+// Only the mode stream matters to those measures, so the sweep runs the
+// classifier once per frame and the (cheap) filter once per frame and trial;
+// smoothing, locomotion and comfort do not take part.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "handloco/pipe/gesture_filter.hpp"
+#include "handloco/replay/gesture_metrics.hpp"
+#include "handloco/pipe/model_file.hpp"
+
+namespace handloco {
+
+struct LabelledEvidence {
+  GestureEvidence evidence;
+  LabelKind label = LabelKind::None;
+};
+
+struct LabelledSession {
+  std::vector<LabelledEvidence> frames;
+  std::optional<std::vector<GestureOnset>> onsets;  // exact onsets, if an events file came with it
+};
+
+// One session per capture: the frames of `hand`, classified by `model`; with
+// `events` (empty, or one per capture) the exact onsets of `hand`'s gestures.
+// A label the model does not know (and that is not `excluded`) is an
+// InputError (file:line), as in `handloco replay`; model classes other than
+// fist and pointing count as unknown.
+std::vector<LabelledSession> classify_captures(const std::vector<std::filesystem::path>& captures,
+                                               const GestureModel& model, Hand hand,
+                                               bool untracked_wrist_is_low_confidence = false,
+                                               const std::vector<std::filesystem::path>& events = {});
+
+// The measures of one filter setting over all sessions (each starts a fresh
+// filter; latencies from the exact onsets where every session has them).
+GestureMetricsSummary measure_filter(const std::vector<LabelledSession>& sessions, const GestureFilterParams& params,
+                                     double max_frame_gap_ms);
+
+struct FilterGrid {
+  std::vector<double> enter_probability{0.6, 0.7, 0.75, 0.8, 0.9};
+  std::vector<double> exit_probability{0.3, 0.4, 0.5};
+  std::vector<double> dwell_ms{0, 20, 30, 40, 60};
+  std::vector<double> exit_dwell_ms{0, 30};
+  std::vector<double> probability_time_constant_ms{0, 20};
+};
+
+struct FilterTrial {
+  GestureFilterParams params;
+  GestureMetricsSummary metrics;
+  // The targets: median latency <= 70 ms, <= 0.1 false activations per
+  // minute, no flicker, and no missed activation.
+  bool meets_targets = false;
+};
+
+// Every combination with exit <= enter (`base` supplies the other fields and
+// is enabled), in grid order.
+std::vector<FilterTrial> sweep_filter(const std::vector<LabelledSession>& sessions,
+                                      const GestureFilterParams& base, const FilterGrid& grid,
+                                      double max_frame_gap_ms);
+
+// The trial to recommend: among those that meet the targets, the lowest p95
+// latency (then median, then fewer false activations); if none does, the
+// fewest false activations plus flicker. nullptr only for an empty list.
+const FilterTrial* best_trial(const std::vector<FilterTrial>& trials);
+
+}  // namespace handloco

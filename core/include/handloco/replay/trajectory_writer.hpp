@@ -1,0 +1,32 @@
+#pragma once
+// trajectory.csv: one row per frame of the locomotion hand, as `handloco replay`
+// writes it. Frames the classifier could not see (hand inactive, joints invalid)
+// leave `gesture` and the probabilities empty: they were not classified.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "handloco/io/atomic_file.hpp"
+#include "handloco/pipe/pipeline.hpp"
+
+namespace handloco {
+
+inline constexpr std::string_view kTrajectoryHeader =
+    "t_ns,hand,gesture,p_fist,p_pointing,p_unknown,mode,view_px,view_py,view_pz,view_qx,view_qy,"
+    "view_qz,view_qw";
+
+class TrajectoryWriter {
+ public:
+  TrajectoryWriter(const std::filesystem::path& path, std::vector<std::string> class_names);
+  void write(std::int64_t t_ns, Hand hand, const StepResult& step);
+  // Renames the finished file into place; without it nothing appears at the path.
+  void commit() { file_.commit(); }
+
+ private:
+  AtomicOutputFile file_;
+  std::vector<std::string> class_names_;
+  std::string line_;
+};
+
+}  // namespace handloco

@@ -1,0 +1,296 @@
+#include "handloco/pipe/pipeline.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <limits>
+#include <stdexcept>
+
+#include "handloco/io/input_error.hpp"
+
+namespace handloco {
+namespace {
+
+constexpr std::size_t index_of(Hand hand) { return static_cast<std::size_t>(hand); }
+
+// A pose locomotion can use (finite, normalisable), normalised; nullopt if not.
+std::optional<Pose> usable(const Pose& pose) {
+  if (!pose.position.allFinite() || !pose.orientation.coeffs().allFinite()) return std::nullopt;
+  const double n = pose.orientation.norm();
+  if (!std::isfinite(n) || !(n > 1e-6)) return std::nullopt;
+  Pose out = pose;
+  out.orientation.coeffs() /= n;
+  return out;
+}
+
+bool wrist_untracked(const HandFrame& frame) {
+  const std::uint32_t tracked = location_flags::kPositionTracked | location_flags::kOrientationTracked;
+  return (frame[Joint::Wrist].flags & tracked) != tracked;
+}
+
+}  // namespace
+
+GestureClasses GestureClasses::of(const GestureModel& model, const std::string& source_name) {
+  GestureClasses classes{model.class_index("fist"), model.class_index("pointing"),
+                         model.class_index("unknown")};
+  for (auto [index, name] : {std::pair{classes.fist, "fist"}, std::pair{classes.pointing, "pointing"},
+                             std::pair{classes.unknown, "unknown"}}) {
+    if (index < 0) {
+      throw InputError(source_name, 0,
+                       std::string("model has no class '") + name +
+                           "': a locomotion model needs fist, pointing and unknown");
+    }
+  }
+  return classes;
+}
+
+Mode mode_for_gesture(int gesture, const GestureClasses& classes) {
+  if (gesture == classes.fist) return Mode::Translation;
+  if (gesture == classes.pointing) return Mode::Rotation;
+  return Mode::Fixed;
+}
+
+std::string_view hand_choice_name(HandChoice choice) {
+  if (choice.is_either()) return "either";
+  return hand_name(*choice.only());
+}
+
+std::optional<HandChoice> hand_choice_from_name(std::string_view name) {
+  if (name == "either") return HandChoice::either();
+  if (auto hand = hand_from_name(name)) return HandChoice(*hand);
+  return std::nullopt;
+}
+
+void validate(const PipelineParams& params) {
+  validate(params.locomotion);
+  validate(params.filter);
+  validate(params.comfort);
+  const auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
+  for (const OneEuroParams& p : {params.smoothing.position, params.smoothing.orientation}) {
+    if (!positive(p.min_cutoff_hz) || !positive(p.derivative_cutoff_hz) || !(std::isfinite(p.beta) && p.beta >= 0.0)) {
+      throw std::invalid_argument("smoothing: cutoffs must be > 0 and beta >= 0");
+    }
+  }
+  if (!positive(params.timing.max_frame_gap_ms)) throw std::invalid_argument("timing: max_frame_gap_ms must be > 0");
+  if (!(std::isfinite(params.handover_ms) && params.handover_ms >= 0.0)) {
+    throw std::invalid_argument("handover_ms must be >= 0");
+  }
+}
+
+Pose wrist_pose(const HandFrame& frame) {
+  const JointPose& wrist = frame[Joint::Wrist];
+  Pose pose;
+  pose.position = wrist.position.cast<double>();
+  pose.orientation = wrist.orientation.cast<double>();
+  return pose;
+}
+
+namespace {
+const PipelineParams& validated(const PipelineParams& params) {
+  validate(params);
+  return params;
+}
+}  // namespace
+
+Pipeline::Pipeline(GestureModel model, const std::string& model_name, PipelineParams params,
+                   Pose initial_view)
+    : model_(std::move(model)),
+      classes_(GestureClasses::of(model_, model_name)),
+      features_(model_.feature_set),
+      params_(validated(params)),
+      channels_{Channel{GestureFilter(params_.filter, params_.timing.max_frame_gap_ms)},
+                Channel{GestureFilter(params_.filter, params_.timing.max_frame_gap_ms)}},
+      locomotion_(params_.locomotion, initial_view),
+      smoother_(params_.smoothing),
+      comfort_(params_.comfort, locomotion_.view()),
+      feature_buffer_(features_.width()),
+      probability_buffer_(model_.classes.size()) {
+  result_.view = locomotion_.view();
+}
+
+void Pipeline::classify(const HandInput& input, Hand hand, std::int64_t t_ns) {
+  HandStep& out = result_.hands[index_of(hand)];
+  Channel& channel = channels_[index_of(hand)];
+  out = HandStep{};
+  out.present = input.frame != nullptr;
+
+  GestureEvidence evidence;
+  evidence.t_ns = t_ns;
+  if (input.frame != nullptr) {
+    const HandFrame& frame = *input.frame;
+    out.features = features_.extract(frame, feature_buffer_.data());
+    out.classified = out.features == FeatureStatus::Ok;
+    if (out.classified) {
+      model_.predict(feature_buffer_.data(), probability_buffer_.data());
+      const auto best = std::max_element(probability_buffer_.begin(), probability_buffer_.end());
+      out.gesture = static_cast<int>(std::distance(probability_buffer_.begin(), best));
+      out.probabilities = {probability_buffer_[static_cast<std::size_t>(classes_.fist)],
+                           probability_buffer_[static_cast<std::size_t>(classes_.pointing)],
+                           probability_buffer_[static_cast<std::size_t>(classes_.unknown)]};
+    }
+    evidence.features = out.features;
+    evidence.low_confidence =
+        input.low_confidence || (params_.untracked_wrist_is_low_confidence && wrist_untracked(frame));
+  }
+  evidence.probabilities = out.probabilities;
+  // No trustworthy hand: the safe state is fixed, never motion.
+  evidence.argmax = out.classified ? mode_for_gesture(out.gesture, classes_) : Mode::Fixed;
+  channel.previous_mode = channel.filter.last().mode;
+  out.decision = channel.filter.update(evidence);
+}
+
+std::optional<Hand> Pipeline::arbitrate(double dt_ms) {
+  if (holder_) {
+    const Mode mode = result_.hands[index_of(*holder_)].decision.mode;
+    if (mode != Mode::Fixed) {
+      holder_fixed_ms_ = -1.0;  // engaged: the release clock is not running
+    } else {
+      holder_fixed_ms_ = holder_fixed_ms_ < 0.0 ? 0.0 : holder_fixed_ms_ + dt_ms;
+      if (holder_fixed_ms_ >= params_.handover_ms) holder_.reset();
+    }
+  }
+  if (!holder_) {
+    // Only an onset takes locomotion: a hand already in a mode (say the robot
+    // hand holding a fist) does not grab it the moment the other lets go.
+    std::optional<Hand> taker;
+    float taker_p = -1.0f;
+    for (Hand hand : {Hand::Right, Hand::Left}) {
+      const HandStep& h = result_.hands[index_of(hand)];
+      const Channel& channel = channels_[index_of(hand)];
+      const bool onset = h.decision.mode != Mode::Fixed && channel.previous_mode == Mode::Fixed;
+      if (!onset) continue;
+      const float p = h.probabilities[h.decision.mode == Mode::Rotation ? 1 : 0];
+      if (p > taker_p) {
+        taker = hand;
+        taker_p = p;
+      }
+    }
+    if (taker) {
+      holder_ = taker;
+      holder_fixed_ms_ = -1.0;
+    }
+  }
+  return holder_;
+}
+
+const StepResult& Pipeline::step(const HandFrame& frame, const Pose* head) {
+  StepInput input;
+  (frame.hand == Hand::Left ? input.left : input.right).frame = &frame;
+  input.head = head;
+  const std::int64_t t_ns = frame.t_ns;
+  classify(frame.hand == Hand::Left ? input.left : input.right, frame.hand, t_ns);
+  drive(frame.hand, &frame, head, t_ns, false);
+  return result_;
+}
+
+const StepResult& Pipeline::step(const HandFrame* left, const HandFrame* right, const Pose* head) {
+  StepInput input;
+  input.left.frame = left;
+  input.right.frame = right;
+  input.head = head;
+  return step(input);
+}
+
+const StepResult& Pipeline::step(const StepInput& input) {
+  if (input.left.frame == nullptr && input.right.frame == nullptr) {
+    throw std::invalid_argument("Pipeline::step: no frame of either hand");
+  }
+  std::int64_t t_ns = std::numeric_limits<std::int64_t>::min();
+  for (const HandInput* h : {&input.left, &input.right}) {
+    if (h->frame != nullptr) t_ns = std::max(t_ns, h->frame->t_ns);
+  }
+  const HandChoice choice = params_.hand;
+  for (Hand hand : {Hand::Left, Hand::Right}) {
+    const HandInput& h = hand == Hand::Left ? input.left : input.right;
+    if (choice.allows(hand)) {
+      classify(h, hand, t_ns);
+    } else {
+      result_.hands[index_of(hand)] = HandStep{};
+      result_.hands[index_of(hand)].present = h.frame != nullptr;
+    }
+  }
+  if (const auto only = choice.only()) {
+    const HandInput& h = *only == Hand::Left ? input.left : input.right;
+    drive(*only, h.frame, input.head, t_ns, false);
+  } else {
+    double dt_ms = 0.0;
+    if (previous_t_ns_) dt_ms = std::clamp(static_cast<double>(t_ns - *previous_t_ns_) * 1e-6, 0.0,
+                                           params_.timing.max_frame_gap_ms);
+    const std::optional<Hand> holder = arbitrate(dt_ms);
+    const Hand hand = holder.value_or(result_.holder.value_or(result_.hand));
+    const HandInput& h = hand == Hand::Left ? input.left : input.right;
+    drive(hand, h.frame, input.head, t_ns, true);
+  }
+  return result_;
+}
+
+void Pipeline::drive(Hand hand, const HandFrame* frame, const Pose* head_in, std::int64_t t_ns, bool arbitrated) {
+  // Time since the previous step: clamped for integration; a long gap is a loss.
+  double raw_ms = 0.0;
+  if (previous_t_ns_) raw_ms = static_cast<double>(t_ns - *previous_t_ns_) * 1e-6;
+  previous_t_ns_ = t_ns;
+  const bool gap = raw_ms > params_.timing.max_frame_gap_ms;
+  const double dt_s = std::clamp(raw_ms, 0.0, params_.timing.max_frame_gap_ms) * 1e-3;
+
+  const HandStep& h = result_.hands[index_of(hand)];
+  result_.hand = hand;
+  result_.features = h.features;
+  result_.classified = h.classified;
+  result_.probabilities = h.probabilities;
+  result_.gesture = h.classified ? h.gesture : -1;
+  result_.raw_mode = h.classified ? mode_for_gesture(h.gesture, classes_) : Mode::Fixed;
+  result_.filter_state = h.decision.state;
+  result_.holder = arbitrated ? holder_ : std::optional<Hand>(hand);
+  // With `either` and nobody holding, locomotion holds still.
+  const bool drives = !arbitrated || holder_.has_value();
+  const Mode requested = drives ? h.decision.mode : Mode::Fixed;
+  // A new hand taking over locomotion starts from its own wrist.
+  const bool handed_over = drives && driven_ && *driven_ != hand;
+  const bool reanchor = drives && (h.decision.reacquired || gap || handed_over);
+  if (drives) driven_ = hand;
+
+  std::optional<Pose> head;
+  if (head_in != nullptr) head = usable(*head_in);
+  const Pose* head_or_null = head ? &*head : nullptr;
+  const Eigen::Vector3d pivot =
+      head && params_.locomotion.pivot_about_head ? head->position : Eigen::Vector3d::Zero();
+
+  // Smooth the wrist only while a mode uses it, from a fresh start at every onset.
+  LocomotionInput in;
+  in.mode = requested;
+  in.head = head_or_null;
+  in.dt_s = dt_s;
+  in.reanchor = reanchor;
+  in.wrist.position.setConstant(std::numeric_limits<double>::quiet_NaN());  // no frame: unusable
+  const std::optional<Pose> wrist = frame != nullptr ? usable(wrist_pose(*frame)) : std::nullopt;
+  if (wrist) {
+    if (requested != Mode::Fixed && params_.smoothing.enabled) {
+      if (reanchor || locomotion_.onset_pending(requested)) smoother_.reset();
+      in.wrist = smoother_.filter(*wrist, dt_s);
+    } else {
+      smoother_.reset();
+      in.wrist = *wrist;
+    }
+  } else {
+    smoother_.reset();
+    if (frame != nullptr) in.wrist = wrist_pose(*frame);  // locomotion holds on it and re-anchors later
+  }
+
+  const Pose& target = locomotion_.update(in);
+  result_.reanchored = locomotion_.anchored();
+  result_.mode = locomotion_.mode();
+  const ComfortOutput& shown = comfort_.update(target, result_.mode, pivot, dt_s);
+  if (comfort_.resync_due()) {
+    // The display diverged from the target and is now at rest: continue from what is shown.
+    locomotion_.continue_from(shown.view);
+    comfort_.resync();
+  }
+  result_.view = shown.view;
+  result_.pivot = pivot;
+  result_.linear_speed_mps = shown.linear_speed_mps;
+  result_.angular_speed_dps = shown.angular_speed_dps;
+  result_.vignette = shown.vignette;
+  result_.comfort_limited = shown.limited;
+}
+
+}  // namespace handloco

@@ -1,0 +1,183 @@
+#include "handloco/replay/trajectory_plot.hpp"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "handloco/import/text_line_reader.hpp"
+#include "handloco/io/input_error.hpp"
+#include "handloco/io/plot.hpp"
+
+namespace handloco {
+namespace {
+
+template <typename T>
+T parse_number(std::string_view text, const std::string& file, std::int64_t line, std::string_view column) {
+  T value{};
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc{} || end != text.data() + text.size() || text.empty()) {
+    throw InputError(file, line, "column " + std::string(column) + ": '" + std::string(text) + "' is not a number");
+  }
+  return value;
+}
+
+// The columns the plot reads, in the order of kColumns.
+constexpr std::array<std::string_view, 9> kColumns = {"t_ns",    "mode",    "view_px", "view_py", "view_pz",
+                                                      "view_qx", "view_qy", "view_qz", "view_qw"};
+
+// Degrees the view has turned away from `start` (the angle of start⁻¹ · q).
+double turn_degrees(const Eigen::Quaterniond& start, const Eigen::Quaterniond& q) {
+  return start.angularDistance(q) * 180.0 / std::numbers::pi;
+}
+
+// One series per mode, NaN where another mode holds, so each stretch is drawn
+// in its mode's colour; the point where a stretch begins repeats the previous
+// sample so the line has no gaps.
+std::vector<plot::Series> by_mode(const std::vector<TrajectorySample>& samples, const std::vector<double>& x,
+                                  const std::vector<double>& y, const std::string& prefix) {
+  std::vector<plot::Series> series;
+  for (Mode mode : {Mode::Fixed, Mode::Translation, Mode::Rotation}) {
+    std::vector<double> xs(x.size(), std::nan("")), ys(y.size(), std::nan(""));
+    bool any = false;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      if (samples[i].mode != mode) continue;
+      any = true;
+      xs[i] = x[i];
+      ys[i] = y[i];
+      if (i > 0 && samples[i - 1].mode != mode) {
+        xs[i - 1] = x[i - 1];
+        ys[i - 1] = y[i - 1];
+      }
+    }
+    if (!any) continue;
+    series.emplace_back(prefix + std::string(mode_name(mode)), std::move(xs), std::move(ys), mode_color(mode), 3);
+  }
+  return series;
+}
+
+}  // namespace
+
+std::vector<TrajectorySample> read_trajectory(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::ifstream in(path);
+  if (!in) throw InputError(file, 0, "cannot open the trajectory");
+  std::string line;
+  if (!std::getline(in, line)) throw InputError(file, 1, "empty file: expected the trajectory.csv header");
+  std::vector<std::string_view> header(split_csv_cells(line, {}));
+  split_csv_cells(line, header);
+  std::array<std::size_t, kColumns.size()> index{};
+  for (std::size_t c = 0; c < kColumns.size(); ++c) {
+    const auto it = std::find(header.begin(), header.end(), kColumns[c]);
+    if (it == header.end()) throw InputError(file, 1, "no column '" + std::string(kColumns[c]) + "' in the header");
+    index[c] = static_cast<std::size_t>(it - header.begin());
+  }
+
+  // `header` views `line`: its names are used only above; below, only its size.
+  std::vector<TrajectorySample> samples;
+  std::vector<std::string_view> fields(header.size());  // reused for every row
+  std::int64_t number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    const std::size_t count = split_csv_cells(line, fields);
+    if (count != header.size()) {
+      throw InputError(file, number, std::to_string(count) + " fields, the header has " +
+                                         std::to_string(header.size()));
+    }
+    TrajectorySample s;
+    s.t_ns = parse_number<std::int64_t>(fields[index[0]], file, number, kColumns[0]);
+    const auto mode = mode_from_name(fields[index[1]]);
+    if (!mode) throw InputError(file, number, "unknown mode '" + std::string(fields[index[1]]) + "'");
+    s.mode = *mode;
+    std::array<double, 7> v{};
+    for (std::size_t k = 0; k < v.size(); ++k) v[k] = parse_number<double>(fields[index[2 + k]], file, number, kColumns[2 + k]);
+    s.view.position = {v[0], v[1], v[2]};
+    s.view.orientation = Eigen::Quaterniond(v[6], v[3], v[4], v[5]);
+    samples.push_back(s);
+  }
+  return samples;
+}
+
+Rgb mode_color(Mode mode) {
+  switch (mode) {
+    case Mode::Translation: return plot::kPalette[0];
+    case Mode::Rotation: return plot::kPalette[1];
+    case Mode::Fixed: break;
+  }
+  return {150, 150, 150};
+}
+
+RgbImage render_trajectory_plot(const std::vector<TrajectorySample>& samples, const std::string& title) {
+  if (samples.size() < 2) throw std::invalid_argument("a trajectory plot needs at least two samples");
+  const std::size_t n = samples.size();
+  std::vector<double> t(n), px(n), py(n), pz(n), forward(n), turn(n), mode(n);
+  const Eigen::Quaterniond start = samples.front().view.orientation.normalized();
+  for (std::size_t i = 0; i < n; ++i) {
+    const TrajectorySample& s = samples[i];
+    t[i] = static_cast<double>(s.t_ns - samples.front().t_ns) * 1e-9;
+    px[i] = s.view.position.x();
+    py[i] = s.view.position.y();
+    pz[i] = s.view.position.z();
+    forward[i] = -s.view.position.z();  // OpenXR: -Z is forward
+    turn[i] = turn_degrees(start, s.view.orientation.normalized());
+    mode[i] = static_cast<double>(static_cast<int>(s.mode));
+  }
+  constexpr int kWidth = 900;
+
+  plot::LineChart path;
+  path.title = title + ": viewpoint path from above";
+  path.x_label = "x (m)";
+  path.y_label = "forward, -z (m)";
+  path.series = by_mode(samples, px, forward, "");
+  path.width = kWidth;
+  path.height = 520;
+
+  plot::LineChart position;
+  position.title = "viewpoint position";
+  position.x_label = "time (s)";
+  position.y_label = "m";
+  // Colours apart from the mode colours, so a mode's colour only ever means that mode.
+  position.series = {plot::Series("x", t, px, plot::kPalette[3]), plot::Series("y", t, py, plot::kPalette[2]),
+                     plot::Series("z", t, pz, plot::kPalette[4])};
+  position.width = kWidth;
+  position.height = 360;
+
+  plot::LineChart rotation;
+  rotation.title = "viewpoint turn from the start";
+  rotation.x_label = "time (s)";
+  rotation.y_label = "degrees";
+  rotation.series = by_mode(samples, t, turn, "");
+  rotation.y_min = 0.0;
+  rotation.width = kWidth;
+  rotation.height = 360;
+
+  plot::LineChart modes;
+  modes.title = "mode: 0 fixed, 1 translation, 2 rotation";
+  modes.x_label = "time (s)";
+  modes.y_label = "mode";
+  modes.series = by_mode(samples, t, mode, "");
+  modes.y_min = -0.2;
+  modes.y_max = 2.2;
+  modes.width = kWidth;
+  modes.height = 260;
+
+  const std::array<RgbImage, 4> panels = {plot::render_line_chart(path), plot::render_line_chart(position),
+                                          plot::render_line_chart(rotation), plot::render_line_chart(modes)};
+  int height = 0;
+  for (const RgbImage& p : panels) height += p.height();
+  RgbImage image(kWidth, height);
+  int y = 0;
+  for (const RgbImage& p : panels) {
+    plot::blit(image, p, 0, y);
+    y += p.height();
+  }
+  return image;
+}
+
+}  // namespace handloco

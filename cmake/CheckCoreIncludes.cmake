@@ -1,6 +1,8 @@
 # cmake -DROOT=<dir> -P CheckCoreIncludes.cmake
 # Fails if any source under ROOT includes OpenXR, Vulkan or PCL headers: core/ is the
-# pure, headless library (DEVELOPERS.md's dependency rule).
+# pure, headless library (DEVELOPERS.md's dependency rule); or if one of its stage
+# folders includes a later stage.
+cmake_minimum_required(VERSION 3.25)  # policies of a -P script: IN_LIST and the like
 if(NOT ROOT OR NOT IS_DIRECTORY "${ROOT}")
   message(FATAL_ERROR "CheckCoreIncludes: ROOT='${ROOT}' is not a directory")
 endif()
@@ -18,11 +20,34 @@ foreach(source IN LISTS sources)
     endif()
   endforeach()
 endforeach()
+
+# The stage order: each of core/'s stage folders uses only the stages before it
+# (docs/architecture.md, "core/, by stage"), e.g. hand/ never includes pipe/.
+set(allowed_hand "")
+set(allowed_io hand)
+set(allowed_pipe hand io)
+set(allowed_import hand io)
+set(allowed_learn hand io pipe)
+set(allowed_synth hand io pipe)
+set(allowed_replay hand io pipe import)
+set(stages hand io pipe import learn synth replay)
+foreach(stage IN LISTS stages)
+  file(GLOB_RECURSE stage_sources ${ROOT}/include/handloco/${stage}/*.hpp ${ROOT}/src/${stage}/*.cpp ${ROOT}/src/${stage}/*.hpp)
+  foreach(source IN LISTS stage_sources)
+    file(STRINGS ${source} lines REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"]handloco/[a-z_]+/")
+    foreach(line IN LISTS lines)
+      string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]*[<\"]handloco/([a-z_]+)/.*" "\\1" used "${line}")
+      if(NOT used STREQUAL stage AND NOT used IN_LIST allowed_${stage})
+        string(APPEND violations "  ${source}: ${stage}/ uses ${used}/: ${line}\n")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
 list(LENGTH sources count)
 if(violations)
-  message(FATAL_ERROR "core/ must not include OpenXR, Vulkan or PCL headers:\n${violations}")
+  message(FATAL_ERROR "core/ must not include OpenXR, Vulkan or PCL headers, nor a later stage from an earlier one:\n${violations}")
 endif()
 if(count EQUAL 0)
   message(FATAL_ERROR "CheckCoreIncludes: no sources found under ${ROOT}")
 endif()
-message(STATUS "CheckCoreIncludes: ${count} files under ${ROOT}, no OpenXR/Vulkan/PCL includes")
+message(STATUS "CheckCoreIncludes: ${count} files under ${ROOT}, no OpenXR/Vulkan/PCL includes, stages in order")

@@ -23,13 +23,7 @@ using namespace handloco;
 
 namespace {
 
-constexpr std::int64_t kFrameNs = 13'888'889;  // 72 Hz
 
-Pose at(const Eigen::Vector3d& p) {
-  Pose pose;
-  pose.position = p;
-  return pose;
-}
 
 CaptureRow row_of(HandFrame frame, const char* label) {
   CaptureRow row;
@@ -46,7 +40,7 @@ std::vector<CaptureRow> noisy_fist() {
   std::vector<CaptureRow> rows;
   for (int i = 0; i < 288; ++i) {
     const double x = i < 144 ? 0.0 : 0.2 * (i - 144) / 72.0;
-    HandFrame f = test::stick_hand(test::StickPose::Fist, at({0.1 + x, 1.1, -0.3}), i * kFrameNs);
+    HandFrame f = test::stick_hand(test::StickPose::Fist, test::pose_at({0.1 + x, 1.1, -0.3}), i * test::kFrameNs);
     test::add_noise(f, 0.0015, 0.001, rng);
     rows.push_back(row_of(f, "fist"));
   }
@@ -64,7 +58,7 @@ std::vector<CaptureRow> sequences() {
       r.frame.t_ns += offset;
       rows.push_back(std::move(r));
     }
-    offset = rows.back().frame.t_ns + kFrameNs;
+    offset = rows.back().frame.t_ns + test::kFrameNs;
   }
   return rows;
 }
@@ -73,7 +67,7 @@ std::vector<CaptureRow> dropout() {
   std::vector<CaptureRow> rows;
   for (int i = 0; i < 180; ++i) {
     const double x = i < 72 ? 0.1 * i / 72.0 : (i < 108 ? 0.1 + 0.2 * (i - 72) / 36.0 : 0.3 + 0.1 * (i - 108) / 72.0);
-    HandFrame f = test::stick_hand(test::StickPose::Fist, at({0.1 + x, 1.1, -0.3}), i * kFrameNs);
+    HandFrame f = test::stick_hand(test::StickPose::Fist, test::pose_at({0.1 + x, 1.1, -0.3}), i * test::kFrameNs);
     if (i >= 72 && i < 108) {
       f.active = false;
       for (auto& j : f.joints) j.flags = 0;
@@ -89,9 +83,9 @@ std::vector<CaptureRow> two_hands() {
     const bool fist = i >= 36 && i < 108;
     const double dx = fist ? 0.001 * (i - 36) : 0.0;
     rows.push_back(row_of(test::stick_hand(fist ? test::StickPose::Fist : test::StickPose::Flat,
-                                           at({-0.2 + dx, 1.0, -0.3}), i * kFrameNs, Hand::Left),
+                                           test::pose_at({-0.2 + dx, 1.0, -0.3}), i * test::kFrameNs, Hand::Left),
                           fist ? "fist" : "unknown"));
-    rows.push_back(row_of(test::stick_hand(test::StickPose::Flat, at({0.2, 1.0, -0.3}), i * kFrameNs, Hand::Right),
+    rows.push_back(row_of(test::stick_hand(test::StickPose::Flat, test::pose_at({0.2, 1.0, -0.3}), i * test::kFrameNs, Hand::Right),
                           "unknown"));
   }
   return rows;

@@ -26,7 +26,6 @@ namespace handloco {
 namespace {
 
 constexpr std::int64_t kMs = 1'000'000;
-constexpr std::int64_t kFrameNs = 13'888'889;  // 72 Hz
 
 constexpr std::array<float, 3> kFist{0.9f, 0.05f, 0.05f};
 constexpr std::array<float, 3> kPoint{0.05f, 0.9f, 0.05f};
@@ -55,11 +54,11 @@ GestureEvidence lost_at(std::int64_t t_ns, FeatureStatus status = FeatureStatus:
 TEST(GestureFilterOff, IsTheArgmaxRuleGatedByFeaturesOnly) {
   GestureFilter f;  // disabled by default: the reference design
   EXPECT_EQ(f.update(evidence_of(0, kFist)).mode, Mode::Translation);
-  EXPECT_EQ(f.update(evidence_of(kFrameNs, {0.4f, 0.35f, 0.25f})).mode, Mode::Translation);  // argmax, no threshold
-  EXPECT_EQ(f.update(evidence_of(2 * kFrameNs, kPoint)).mode, Mode::Rotation);
-  EXPECT_EQ(f.update(evidence_of(3 * kFrameNs, kUnknown)).mode, Mode::Fixed);
-  EXPECT_EQ(f.update(lost_at(4 * kFrameNs, FeatureStatus::MissingJoints)).state, FilterState::Gated);
-  const GestureDecision& back = f.update(evidence_of(5 * kFrameNs, kFist));
+  EXPECT_EQ(f.update(evidence_of(test::kFrameNs, {0.4f, 0.35f, 0.25f})).mode, Mode::Translation);  // argmax, no threshold
+  EXPECT_EQ(f.update(evidence_of(2 * test::kFrameNs, kPoint)).mode, Mode::Rotation);
+  EXPECT_EQ(f.update(evidence_of(3 * test::kFrameNs, kUnknown)).mode, Mode::Fixed);
+  EXPECT_EQ(f.update(lost_at(4 * test::kFrameNs, FeatureStatus::MissingJoints)).state, FilterState::Gated);
+  const GestureDecision& back = f.update(evidence_of(5 * test::kFrameNs, kFist));
   EXPECT_EQ(back.mode, Mode::Translation);
   EXPECT_TRUE(back.reacquired);
 }
@@ -71,22 +70,22 @@ TEST(GestureFilterDwell, EngagesOnlyAfterTheDwell) {
   // frames 1, 2 add 13.9 ms each (27.8 ms), frame 3 reaches 41.7 ms >= 40: engaged.
   GestureFilter f(on(40.0));
   for (int i = 0; i < 3; ++i) {
-    const GestureDecision& d = f.update(evidence_of(i * kFrameNs, kFist));
+    const GestureDecision& d = f.update(evidence_of(i * test::kFrameNs, kFist));
     EXPECT_EQ(d.mode, Mode::Fixed) << i;
     EXPECT_EQ(d.state, FilterState::Candidate) << i;
   }
-  EXPECT_EQ(f.update(evidence_of(3 * kFrameNs, kFist)).mode, Mode::Translation);
+  EXPECT_EQ(f.update(evidence_of(3 * test::kFrameNs, kFist)).mode, Mode::Translation);
   EXPECT_EQ(f.last().state, FilterState::Engaged);
 }
 
 TEST(GestureFilterDwell, AnInterruptionRestartsTheDwell) {
   GestureFilter f(on(40.0));
   f.update(evidence_of(0, kFist));
-  f.update(evidence_of(kFrameNs, kFist));
-  f.update(evidence_of(2 * kFrameNs, {0.6f, 0.3f, 0.1f}));  // below enter: candidate gone
+  f.update(evidence_of(test::kFrameNs, kFist));
+  f.update(evidence_of(2 * test::kFrameNs, {0.6f, 0.3f, 0.1f}));  // below enter: candidate gone
   EXPECT_EQ(f.last().state, FilterState::Idle);
-  for (int i = 3; i < 6; ++i) EXPECT_EQ(f.update(evidence_of(i * kFrameNs, kFist)).mode, Mode::Fixed) << i;
-  EXPECT_EQ(f.update(evidence_of(6 * kFrameNs, kFist)).mode, Mode::Translation);
+  for (int i = 3; i < 6; ++i) EXPECT_EQ(f.update(evidence_of(i * test::kFrameNs, kFist)).mode, Mode::Fixed) << i;
+  EXPECT_EQ(f.update(evidence_of(6 * test::kFrameNs, kFist)).mode, Mode::Translation);
 }
 
 TEST(GestureFilterDwell, ZeroDwellEngagesAtOnce) {
@@ -100,8 +99,8 @@ TEST(GestureFilterDwell, APassingPoseNeverEngages) {
   GestureFilter f(on(40.0));
   std::int64_t t = 0;
   for (int cycle = 0; cycle < 100; ++cycle) {
-    for (int i = 0; i < 5; ++i, t += kFrameNs) ASSERT_EQ(f.update(evidence_of(t, kUnknown)).mode, Mode::Fixed);
-    for (int i = 0; i < 3; ++i, t += kFrameNs) ASSERT_EQ(f.update(evidence_of(t, kFist)).mode, Mode::Fixed);
+    for (int i = 0; i < 5; ++i, t += test::kFrameNs) ASSERT_EQ(f.update(evidence_of(t, kUnknown)).mode, Mode::Fixed);
+    for (int i = 0; i < 3; ++i, t += test::kFrameNs) ASSERT_EQ(f.update(evidence_of(t, kFist)).mode, Mode::Fixed);
   }
 }
 
@@ -113,22 +112,22 @@ TEST(GestureFilterHysteresis, ProbabilityHoveringAtEnterDoesNotToggle) {
   ASSERT_EQ(f.last().mode, Mode::Translation);
   for (int i = 1; i < 500; ++i) {
     const float p = i % 2 ? 0.69f : 0.71f;  // around enter, far above exit
-    ASSERT_EQ(f.update(evidence_of(i * kFrameNs, {p, 0.1f, 0.9f - p})).mode, Mode::Translation) << i;
+    ASSERT_EQ(f.update(evidence_of(i * test::kFrameNs, {p, 0.1f, 0.9f - p})).mode, Mode::Translation) << i;
   }
   // At exit it still holds; just below exit it ends.
-  EXPECT_EQ(f.update(evidence_of(500 * kFrameNs, {0.4f, 0.3f, 0.3f})).mode, Mode::Translation);
-  EXPECT_EQ(f.update(evidence_of(501 * kFrameNs, {0.39f, 0.3f, 0.31f})).mode, Mode::Fixed);
+  EXPECT_EQ(f.update(evidence_of(500 * test::kFrameNs, {0.4f, 0.3f, 0.3f})).mode, Mode::Translation);
+  EXPECT_EQ(f.update(evidence_of(501 * test::kFrameNs, {0.39f, 0.3f, 0.31f})).mode, Mode::Fixed);
 }
 
 TEST(GestureFilterHysteresis, SwitchingGesturesGoesThroughFixedAndDwells) {
   GestureFilter f(on(40.0));
   std::int64_t t = 0;
-  for (int i = 0; i < 4; ++i, t += kFrameNs) f.update(evidence_of(t, kFist));
+  for (int i = 0; i < 4; ++i, t += test::kFrameNs) f.update(evidence_of(t, kFist));
   ASSERT_EQ(f.last().mode, Mode::Translation);
   // Pointing: the fist drops below exit at once (fixed), pointing dwells 40 ms.
   EXPECT_EQ(f.update(evidence_of(t, kPoint)).mode, Mode::Fixed);
-  t += kFrameNs;
-  for (int i = 0; i < 2; ++i, t += kFrameNs) EXPECT_EQ(f.update(evidence_of(t, kPoint)).mode, Mode::Fixed);
+  t += test::kFrameNs;
+  for (int i = 0; i < 2; ++i, t += test::kFrameNs) EXPECT_EQ(f.update(evidence_of(t, kPoint)).mode, Mode::Fixed);
   EXPECT_EQ(f.update(evidence_of(t, kPoint)).mode, Mode::Rotation);
 }
 
@@ -138,17 +137,17 @@ TEST(GestureFilterHysteresis, ExitDwellRidesOutABriefDip) {
   GestureFilter f(p);
   f.update(evidence_of(0, kFist));
   // Two frames below exit (the first starts the clock, the second is at 13.9 ms): still engaged.
-  EXPECT_EQ(f.update(evidence_of(kFrameNs, kUnknown)).mode, Mode::Translation);
-  EXPECT_EQ(f.update(evidence_of(2 * kFrameNs, kUnknown)).mode, Mode::Translation);
-  EXPECT_EQ(f.update(evidence_of(3 * kFrameNs, kFist)).mode, Mode::Translation);  // back: the clock resets
-  for (int i = 4; i <= 6; ++i) EXPECT_EQ(f.update(evidence_of(i * kFrameNs, kUnknown)).mode, Mode::Translation);
-  EXPECT_EQ(f.update(evidence_of(7 * kFrameNs, kUnknown)).mode, Mode::Fixed);  // 41.7 ms >= 30
+  EXPECT_EQ(f.update(evidence_of(test::kFrameNs, kUnknown)).mode, Mode::Translation);
+  EXPECT_EQ(f.update(evidence_of(2 * test::kFrameNs, kUnknown)).mode, Mode::Translation);
+  EXPECT_EQ(f.update(evidence_of(3 * test::kFrameNs, kFist)).mode, Mode::Translation);  // back: the clock resets
+  for (int i = 4; i <= 6; ++i) EXPECT_EQ(f.update(evidence_of(i * test::kFrameNs, kUnknown)).mode, Mode::Translation);
+  EXPECT_EQ(f.update(evidence_of(7 * test::kFrameNs, kUnknown)).mode, Mode::Fixed);  // 41.7 ms >= 30
 }
 
 TEST(GestureFilterHysteresis, UnknownNeverEngages) {
   GestureFilter f(on(0.0));
   for (int i = 0; i < 1000; ++i) {
-    ASSERT_EQ(f.update(evidence_of(i * kFrameNs, {0.3f, 0.3f, 0.4f})).mode, Mode::Fixed);
+    ASSERT_EQ(f.update(evidence_of(i * test::kFrameNs, {0.3f, 0.3f, 0.4f})).mode, Mode::Fixed);
   }
 }
 
@@ -158,7 +157,7 @@ TEST(GestureFilterGate, UnusableFramesAreFixed) {
   for (FeatureStatus status : {FeatureStatus::HandInactive, FeatureStatus::MissingJoints, FeatureStatus::NonFinite}) {
     GestureFilter f(on(0.0));
     f.update(evidence_of(0, kFist));
-    GestureEvidence e = lost_at(kFrameNs, status);
+    GestureEvidence e = lost_at(test::kFrameNs, status);
     e.probabilities = kFist;  // whatever they say, they are not read
     const GestureDecision& d = f.update(e);
     EXPECT_EQ(d.mode, Mode::Fixed);
@@ -169,7 +168,7 @@ TEST(GestureFilterGate, UnusableFramesAreFixed) {
 TEST(GestureFilterGate, LowConfidenceFlagIsFixed) {
   GestureFilter f(on(0.0));
   f.update(evidence_of(0, kFist));
-  GestureEvidence e = evidence_of(kFrameNs, kFist);
+  GestureEvidence e = evidence_of(test::kFrameNs, kFist);
   e.low_confidence = true;
   EXPECT_EQ(f.update(e).mode, Mode::Fixed);
   EXPECT_EQ(f.last().state, FilterState::Gated);
@@ -178,21 +177,21 @@ TEST(GestureFilterGate, LowConfidenceFlagIsFixed) {
 TEST(GestureFilterGate, ShortLossResumesAtOnceWithReacquiredSet) {
   GestureFilter f(on(40.0));
   std::int64_t t = 0;
-  for (int i = 0; i < 5; ++i, t += kFrameNs) f.update(evidence_of(t, kFist));
+  for (int i = 0; i < 5; ++i, t += test::kFrameNs) f.update(evidence_of(t, kFist));
   ASSERT_EQ(f.last().mode, Mode::Translation);
-  for (int i = 0; i < 20; ++i, t += kFrameNs) ASSERT_EQ(f.update(lost_at(t)).mode, Mode::Fixed);  // 278 ms
+  for (int i = 0; i < 20; ++i, t += test::kFrameNs) ASSERT_EQ(f.update(lost_at(t)).mode, Mode::Fixed);  // 278 ms
   const GestureDecision& d = f.update(evidence_of(t, {0.5f, 0.2f, 0.3f}));  // above exit, below enter
   EXPECT_EQ(d.mode, Mode::Translation);
   EXPECT_TRUE(d.reacquired);
   EXPECT_TRUE(d.resumed);
-  EXPECT_FALSE(f.update(evidence_of(t + kFrameNs, kFist)).reacquired);
+  EXPECT_FALSE(f.update(evidence_of(t + test::kFrameNs, kFist)).reacquired);
 }
 
 TEST(GestureFilterGate, LongLossNeedsANewDwell) {
   GestureFilter f(on(40.0));
   std::int64_t t = 0;
-  for (int i = 0; i < 5; ++i, t += kFrameNs) f.update(evidence_of(t, kFist));
-  for (int i = 0; i < 60; ++i, t += kFrameNs) f.update(lost_at(t));  // 833 ms > 500 ms window
+  for (int i = 0; i < 5; ++i, t += test::kFrameNs) f.update(evidence_of(t, kFist));
+  for (int i = 0; i < 60; ++i, t += test::kFrameNs) f.update(lost_at(t));  // 833 ms > 500 ms window
   const GestureDecision& d = f.update(evidence_of(t, kFist));
   EXPECT_EQ(d.mode, Mode::Fixed);
   EXPECT_TRUE(d.reacquired);
@@ -203,8 +202,8 @@ TEST(GestureFilterGate, LongLossNeedsANewDwell) {
 TEST(GestureFilterGate, ADifferentGestureAfterLossDoesNotResume) {
   GestureFilter f(on(40.0));
   std::int64_t t = 0;
-  for (int i = 0; i < 5; ++i, t += kFrameNs) f.update(evidence_of(t, kFist));
-  for (int i = 0; i < 5; ++i, t += kFrameNs) f.update(lost_at(t));
+  for (int i = 0; i < 5; ++i, t += test::kFrameNs) f.update(evidence_of(t, kFist));
+  for (int i = 0; i < 5; ++i, t += test::kFrameNs) f.update(lost_at(t));
   EXPECT_EQ(f.update(evidence_of(t, kPoint)).mode, Mode::Fixed);  // pointing must dwell
 }
 
@@ -238,7 +237,7 @@ TEST(GestureFilterTime, AJumpIsALossNotADwell) {
 TEST(GestureFilterTime, AGapWithinTheResumeWindowResumes) {
   GestureFilter f(on(40.0));
   std::int64_t t = 0;
-  for (int i = 0; i < 5; ++i, t += kFrameNs) f.update(evidence_of(t, kFist));
+  for (int i = 0; i < 5; ++i, t += test::kFrameNs) f.update(evidence_of(t, kFist));
   const GestureDecision& d = f.update(evidence_of(t + 300 * kMs, kFist));  // no frames for 300 ms
   EXPECT_EQ(d.mode, Mode::Translation);
   EXPECT_TRUE(d.reacquired);
@@ -264,11 +263,6 @@ TEST(GestureFilterParamsCheck, RejectsOutOfRange) {
 using test::stick_hand;
 using test::StickPose;
 
-Pose at(const Eigen::Vector3d& p) {
-  Pose pose;
-  pose.position = p;
-  return pose;
-}
 
 std::filesystem::path scratch(const std::string& name) { return test::output_dir(name); }
 
@@ -299,7 +293,7 @@ std::vector<CaptureRow> dropout_session(bool rows_during_dropout) {
   std::vector<CaptureRow> rows;
   const int before = 72, lost = 36, after = 72;
   for (int i = 0; i < before + lost + after; ++i) {
-    const std::int64_t t = i * kFrameNs;
+    const std::int64_t t = i * test::kFrameNs;
     double x;
     if (i < before) {
       x = 0.1 * i / 72.0;
@@ -311,7 +305,7 @@ std::vector<CaptureRow> dropout_session(bool rows_during_dropout) {
     const bool dropped = i >= before && i < before + lost;
     if (dropped && !rows_during_dropout) continue;
     CaptureRow row;
-    row.frame = stick_hand(StickPose::Fist, at({0.1 + x, 1.1, -0.3}), t);
+    row.frame = stick_hand(StickPose::Fist, test::pose_at({0.1 + x, 1.1, -0.3}), t);
     if (dropped) {
       row.frame.active = false;
       for (auto& j : row.frame.joints) j.flags = 0;
@@ -372,8 +366,8 @@ PipelineParams with_hand(HandChoice hand) {
 TEST(Handedness, OneHandIgnoresTheOther) {
   Pipeline pipe(test::hand_built_model(), "hand-built", with_hand(Hand::Left));
   for (int i = 0; i < 20; ++i) {
-    const HandFrame left = stick_hand(StickPose::Flat, at({-0.2, 1, -0.3}), i * kFrameNs, Hand::Left);
-    const HandFrame right = stick_hand(StickPose::Fist, at({0.2 + 0.01 * i, 1, -0.3}), i * kFrameNs, Hand::Right);
+    const HandFrame left = stick_hand(StickPose::Flat, test::pose_at({-0.2, 1, -0.3}), i * test::kFrameNs, Hand::Left);
+    const HandFrame right = stick_hand(StickPose::Fist, test::pose_at({0.2 + 0.01 * i, 1, -0.3}), i * test::kFrameNs, Hand::Right);
     const StepResult& r = pipe.step(&left, &right);
     ASSERT_EQ(r.mode, Mode::Fixed);
     ASSERT_EQ(r.hand, Hand::Left);
@@ -386,9 +380,9 @@ TEST(Handedness, EitherTheFirstToEngageHoldsAndTheOtherStaysFree) {
   Pipeline pipe(test::hand_built_model(), "hand-built", with_hand(HandChoice::either()));
   std::int64_t t = 0;
   const auto step = [&](StickPose l, double lx, StickPose r, double rx) {
-    const HandFrame left = stick_hand(l, at({lx, 1, -0.3}), t, Hand::Left);
-    const HandFrame right = stick_hand(r, at({rx, 1, -0.3}), t, Hand::Right);
-    t += kFrameNs;
+    const HandFrame left = stick_hand(l, test::pose_at({lx, 1, -0.3}), t, Hand::Left);
+    const HandFrame right = stick_hand(r, test::pose_at({rx, 1, -0.3}), t, Hand::Right);
+    t += test::kFrameNs;
     return pipe.step(&left, &right);
   };
   // Nobody engaged: fixed, no holder.
@@ -421,9 +415,9 @@ TEST(Handedness, EitherHandoverWaitsForTheReleaseTime) {
   Pipeline pipe(test::hand_built_model(), "hand-built", p);
   std::int64_t t = 0;
   const auto step = [&](StickPose l, StickPose r) {
-    const HandFrame left = stick_hand(l, at({-0.2, 1, -0.3}), t, Hand::Left);
-    const HandFrame right = stick_hand(r, at({0.2, 1, -0.3}), t, Hand::Right);
-    t += kFrameNs;
+    const HandFrame left = stick_hand(l, test::pose_at({-0.2, 1, -0.3}), t, Hand::Left);
+    const HandFrame right = stick_hand(r, test::pose_at({0.2, 1, -0.3}), t, Hand::Right);
+    t += test::kFrameNs;
     return pipe.step(&left, &right);
   };
   step(StickPose::Fist, StickPose::Flat);
@@ -450,14 +444,14 @@ TEST(Handedness, ReplayEitherPairsTheHandsRows) {
   const auto dir = scratch("either");
   std::vector<CaptureRow> rows;
   for (int i = 0; i < 144; ++i) {
-    const std::int64_t t = i * kFrameNs;
+    const std::int64_t t = i * test::kFrameNs;
     const bool fist = i >= 36 && i < 108;
     CaptureRow l;
-    l.frame = stick_hand(fist ? StickPose::Fist : StickPose::Flat, at({-0.2 + (fist ? 0.001 * (i - 36) : 0), 1, -0.3}),
+    l.frame = stick_hand(fist ? StickPose::Fist : StickPose::Flat, test::pose_at({-0.2 + (fist ? 0.001 * (i - 36) : 0), 1, -0.3}),
                          t, Hand::Left);
     l.label = fist ? "fist" : "unknown";
     CaptureRow r;
-    r.frame = stick_hand(StickPose::Flat, at({0.2, 1, -0.3}), t, Hand::Right);
+    r.frame = stick_hand(StickPose::Flat, test::pose_at({0.2, 1, -0.3}), t, Hand::Right);
     r.label = "unknown";
     rows.push_back(l);
     rows.push_back(r);
@@ -472,7 +466,7 @@ TEST(Handedness, ReplayEitherPairsTheHandsRows) {
   EXPECT_EQ(summary["frames"], 144);  // one step per frame pair
   EXPECT_EQ(summary["hand"], "either");
   EXPECT_EQ(summary["mode_switches"], 2);
-  EXPECT_NEAR(summary["seconds_per_mode"]["translation"].get<double>(), 72 * kFrameNs * 1e-9, 1e-9);
+  EXPECT_NEAR(summary["seconds_per_mode"]["translation"].get<double>(), 72 * test::kFrameNs * 1e-9, 1e-9);
   EXPECT_DOUBLE_EQ(summary["activation_latency_ms"]["median"].get<double>(), 0.0);  // zero dwell
   EXPECT_DOUBLE_EQ(summary["false_activations_per_min"].get<double>(), 0.0);
 }
@@ -513,10 +507,10 @@ TEST(PipelineAllocation, StepsDoNotAllocate) {
     std::vector<HandFrame> frames;
     for (int i = 0; i < 400; ++i) {
       const StickPose pose = i % 100 < 40 ? StickPose::Fist : (i % 100 < 70 ? StickPose::Pointing : StickPose::Flat);
-      Pose wrist = at({0.1 + 0.002 * (i % 50), 1.1, -0.3});
+      Pose wrist = test::pose_at({0.1 + 0.002 * (i % 50), 1.1, -0.3});
       wrist.orientation = Eigen::AngleAxisd(0.01 * i, Eigen::Vector3d::UnitY());
-      frames.push_back(stick_hand(pose, wrist, i * kFrameNs, Hand::Right));
-      frames.push_back(stick_hand(StickPose::Flat, at({-0.2, 1, -0.3}), i * kFrameNs, Hand::Left));
+      frames.push_back(stick_hand(pose, wrist, i * test::kFrameNs, Hand::Right));
+      frames.push_back(stick_hand(StickPose::Flat, test::pose_at({-0.2, 1, -0.3}), i * test::kFrameNs, Hand::Left));
       if (i % 97 == 0) frames.back().active = false;
     }
     const std::size_t before = counting::allocations;

@@ -11,6 +11,18 @@
 
 namespace handloco::test {
 
+// One frame at 72 Hz (the runtime's and the guided recording's rate), in ns.
+inline constexpr std::int64_t kFrameNs = 13'888'889;
+
+// A pose at `position`, turned by `orientation`.
+inline Pose pose_at(const Eigen::Vector3d& position,
+                    const Eigen::Quaterniond& orientation = Eigen::Quaterniond::Identity()) {
+  Pose p;
+  p.position = position;
+  p.orientation = orientation;
+  return p;
+}
+
 enum class StickPose { Fist, Pointing, Flat };
 
 // A right hand in its wrist frame (fingers along -Z, back of the hand +Y, so the

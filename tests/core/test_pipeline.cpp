@@ -24,14 +24,7 @@ namespace {
 using test::StickPose;
 using test::stick_hand;
 
-constexpr std::int64_t kFrameNs = 13'888'889;  // 72 Hz
 
-Pose at(Eigen::Vector3d position, Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity()) {
-  Pose p;
-  p.position = position;
-  p.orientation = orientation;
-  return p;
-}
 
 Eigen::Quaterniond yaw(double degrees) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(degrees * std::numbers::pi / 180.0, Eigen::Vector3d::UnitY()));
@@ -44,13 +37,13 @@ class PipelineTest : public ::testing::Test {
 
 TEST_F(PipelineTest, FistHeldWhileTheWristMovesTranslatesTheViewByTheDisplacement) {
   const Eigen::Vector3d start(0.1, 1.2, -0.3);
-  pipeline.step(stick_hand(StickPose::Fist, at(start), 0));
+  pipeline.step(stick_hand(StickPose::Fist, test::pose_at(start), 0));
   EXPECT_EQ(pipeline.last().mode, Mode::Translation);
   EXPECT_TRUE(pipeline.last().classified);
   EXPECT_GT(pipeline.last().probabilities[0], 0.7f);
   // The wrist moves 10 cm forward (-Z) in tracking space over 10 frames.
   for (int i = 1; i <= 10; ++i) {
-    pipeline.step(stick_hand(StickPose::Fist, at(start + Eigen::Vector3d(0, 0, -0.01 * i)), i * kFrameNs));
+    pipeline.step(stick_hand(StickPose::Fist, test::pose_at(start + Eigen::Vector3d(0, 0, -0.01 * i)), i * test::kFrameNs));
   }
   const Pose& view = pipeline.last().view;
   EXPECT_NEAR(view.position.x(), 0.0, 1e-6);
@@ -61,22 +54,22 @@ TEST_F(PipelineTest, FistHeldWhileTheWristMovesTranslatesTheViewByTheDisplacemen
 
 TEST_F(PipelineTest, PointingWhileTheWristYawsRotatesTheView) {
   const Eigen::Vector3d wrist(0.0, 1.0, -0.3);
-  pipeline.step(stick_hand(StickPose::Pointing, at(wrist), 0));
+  pipeline.step(stick_hand(StickPose::Pointing, test::pose_at(wrist), 0));
   EXPECT_EQ(pipeline.last().mode, Mode::Rotation);
   for (int i = 1; i <= 30; ++i) {
-    pipeline.step(stick_hand(StickPose::Pointing, at(wrist, yaw(i)), i * kFrameNs));
+    pipeline.step(stick_hand(StickPose::Pointing, test::pose_at(wrist, yaw(i)), i * test::kFrameNs));
   }
   EXPECT_NEAR(pipeline.last().view.orientation.angularDistance(yaw(30)), 0.0, 1e-5);
   EXPECT_NEAR(pipeline.last().view.position.norm(), 0.0, 1e-12);
 }
 
 TEST_F(PipelineTest, FlatHandKeepsTheViewBitExactlyStill) {
-  pipeline.step(stick_hand(StickPose::Fist, at({0, 1, 0}), 0));
-  pipeline.step(stick_hand(StickPose::Fist, at({0.05, 1, 0}), kFrameNs));
+  pipeline.step(stick_hand(StickPose::Fist, test::pose_at({0, 1, 0}), 0));
+  pipeline.step(stick_hand(StickPose::Fist, test::pose_at({0.05, 1, 0}), test::kFrameNs));
   const Pose held = pipeline.last().view;
   for (int i = 2; i < 500; ++i) {
     const double wander = 0.1 * std::sin(i * 0.1);
-    pipeline.step(stick_hand(StickPose::Flat, at({wander, 1 + wander, -wander}, yaw(40 * wander)), i * kFrameNs));
+    pipeline.step(stick_hand(StickPose::Flat, test::pose_at({wander, 1 + wander, -wander}, yaw(40 * wander)), i * test::kFrameNs));
     ASSERT_EQ(pipeline.last().mode, Mode::Fixed);
     ASSERT_EQ(pipeline.last().view.position, held.position);
     ASSERT_EQ(pipeline.last().view.orientation.coeffs(), held.orientation.coeffs());
@@ -84,8 +77,8 @@ TEST_F(PipelineTest, FlatHandKeepsTheViewBitExactlyStill) {
 }
 
 TEST_F(PipelineTest, InactiveOrBrokenHandIsFixedAndUnclassified) {
-  pipeline.step(stick_hand(StickPose::Fist, at({0, 1, 0}), 0));
-  HandFrame lost = stick_hand(StickPose::Fist, at({0.2, 1, 0}), kFrameNs);
+  pipeline.step(stick_hand(StickPose::Fist, test::pose_at({0, 1, 0}), 0));
+  HandFrame lost = stick_hand(StickPose::Fist, test::pose_at({0.2, 1, 0}), test::kFrameNs);
   lost.active = false;
   pipeline.step(lost);
   EXPECT_FALSE(pipeline.last().classified);
@@ -93,7 +86,7 @@ TEST_F(PipelineTest, InactiveOrBrokenHandIsFixedAndUnclassified) {
   EXPECT_EQ(pipeline.last().mode, Mode::Fixed);
   EXPECT_EQ(pipeline.last().view.position, Eigen::Vector3d::Zero());
 
-  HandFrame broken = stick_hand(StickPose::Fist, at({0.3, 1, 0}), 2 * kFrameNs);
+  HandFrame broken = stick_hand(StickPose::Fist, test::pose_at({0.3, 1, 0}), 2 * test::kFrameNs);
   broken[Joint::IndexTip].position.x() = std::numeric_limits<float>::quiet_NaN();
   pipeline.step(broken);
   EXPECT_FALSE(pipeline.last().classified);
@@ -105,7 +98,7 @@ TEST_F(PipelineTest, LeftHandIsClassifiedLikeItsMirrorImage) {
   for (StickPose pose : {StickPose::Fist, StickPose::Pointing, StickPose::Flat}) {
     Pipeline left(test::hand_built_model(), "hand-built");
     Pipeline right(test::hand_built_model(), "hand-built");
-    const Pose wrist = at({0.1, 1.0, -0.2}, yaw(20));
+    const Pose wrist = test::pose_at({0.1, 1.0, -0.2}, yaw(20));
     left.step(stick_hand(pose, wrist, 0, Hand::Left));
     right.step(stick_hand(pose, wrist, 0, Hand::Right));
     EXPECT_EQ(left.last().gesture, right.last().gesture);
@@ -142,12 +135,12 @@ CaptureRow row_of(HandFrame frame, std::string label) {
 std::vector<CaptureRow> scripted_session() {
   std::vector<CaptureRow> rows;
   for (int i = 0; i < 216; ++i) {
-    const std::int64_t t = i * kFrameNs;
+    const std::int64_t t = i * test::kFrameNs;
     StickPose pose = i < 72 ? StickPose::Fist : (i < 144 ? StickPose::Flat : StickPose::Pointing);
     const double dx = i < 72 ? 0.2 * i / 71.0 : 0.2;
     const char* label = i < 72 ? "fist" : (i < 144 ? "unknown" : "pointing");
-    rows.push_back(row_of(stick_hand(pose, at({dx, 1.0, -0.3}), t, Hand::Right), label));
-    rows.push_back(row_of(stick_hand(StickPose::Flat, at({-0.2, 1.0, -0.3}), t, Hand::Left), ""));
+    rows.push_back(row_of(stick_hand(pose, test::pose_at({dx, 1.0, -0.3}), t, Hand::Right), label));
+    rows.push_back(row_of(stick_hand(StickPose::Flat, test::pose_at({-0.2, 1.0, -0.3}), t, Hand::Left), ""));
   }
   rows[10].label = "excluded";  // a right-hand row
   return rows;
@@ -195,9 +188,9 @@ TEST(Replay, WritesTrajectoryAndSummary) {
   EXPECT_EQ(summary["frames"], 216);
   EXPECT_EQ(summary["hand"], "right");
   EXPECT_EQ(summary["mode_switches"], 3);  // fixed→translation at start, →fixed, →rotation
-  EXPECT_NEAR(summary["seconds_per_mode"]["translation"].get<double>(), 72 * kFrameNs * 1e-9, 1e-9);
-  EXPECT_NEAR(summary["seconds_per_mode"]["fixed"].get<double>(), 72 * kFrameNs * 1e-9, 1e-9);
-  EXPECT_NEAR(summary["seconds_per_mode"]["rotation"].get<double>(), 71 * kFrameNs * 1e-9, 1e-9);
+  EXPECT_NEAR(summary["seconds_per_mode"]["translation"].get<double>(), 72 * test::kFrameNs * 1e-9, 1e-9);
+  EXPECT_NEAR(summary["seconds_per_mode"]["fixed"].get<double>(), 72 * test::kFrameNs * 1e-9, 1e-9);
+  EXPECT_NEAR(summary["seconds_per_mode"]["rotation"].get<double>(), 71 * test::kFrameNs * 1e-9, 1e-9);
   EXPECT_EQ(summary["excluded_frames"], 1);
   EXPECT_EQ(summary["labelled_frames"], 215);
   EXPECT_DOUBLE_EQ(summary["labels"]["accuracy"].get<double>(), 1.0);
@@ -241,7 +234,7 @@ TEST(Replay, UnknownLabelIsAnErrorNamingTheLineAndNoOutputIsLeft) {
 TEST(Replay, NoFramesOfTheChosenHandIsAnError) {
   const auto dir = scratch("nohand");
   std::vector<CaptureRow> rows;
-  for (int i = 0; i < 5; ++i) rows.push_back(row_of(stick_hand(StickPose::Fist, at({0, 1, 0}), i, Hand::Left), ""));
+  for (int i = 0; i < 5; ++i) rows.push_back(row_of(stick_hand(StickPose::Fist, test::pose_at({0, 1, 0}), i, Hand::Left), ""));
   write_capture(dir / "left_only.capture.csv", {}, rows);
   ReplayOptions options;
   options.capture = dir / "left_only.capture.csv";

@@ -18,13 +18,7 @@ namespace {
 using test::StickPose;
 using test::stick_hand;
 
-constexpr std::int64_t kFrameNs = 13'888'889;  // 72 Hz
 
-Pose at(Eigen::Vector3d position) {
-  Pose p;
-  p.position = position;
-  return p;
-}
 
 std::filesystem::path scratch(const std::string& name) { return test::output_dir(name); }
 
@@ -33,12 +27,12 @@ std::filesystem::path scratch(const std::string& name) { return test::output_dir
 std::filesystem::path write_session(const std::filesystem::path& dir) {
   std::vector<CaptureRow> rows;
   for (int i = 0; i < 72; ++i) {
-    const std::int64_t t = i * kFrameNs;
+    const std::int64_t t = i * test::kFrameNs;
     CaptureRow right;
-    right.frame = stick_hand(i < 36 ? StickPose::Fist : StickPose::Flat, at({0.1 * std::min(i, 35) / 35.0, 1.0, -0.3}), t);
-    right.head = at({0.0, 1.6, 0.0});
+    right.frame = stick_hand(i < 36 ? StickPose::Fist : StickPose::Flat, test::pose_at({0.1 * std::min(i, 35) / 35.0, 1.0, -0.3}), t);
+    right.head = test::pose_at({0.0, 1.6, 0.0});
     CaptureRow left;
-    left.frame = stick_hand(StickPose::Flat, at({-0.2, 1.0, -0.3}), t, Hand::Left);
+    left.frame = stick_hand(StickPose::Flat, test::pose_at({-0.2, 1.0, -0.3}), t, Hand::Left);
     rows.push_back(right);
     rows.push_back(left);
   }
@@ -73,7 +67,7 @@ TEST(ReplayHook, CalledOncePerStepInOrderWithTheLocomotionHandsFrameHeadAndResul
   ASSERT_EQ(seen.size(), 72u);
   EXPECT_EQ(summary["frames"], 72);
   for (std::size_t i = 0; i < seen.size(); ++i) {
-    EXPECT_EQ(seen[i].t_ns, static_cast<std::int64_t>(i) * kFrameNs);
+    EXPECT_EQ(seen[i].t_ns, static_cast<std::int64_t>(i) * test::kFrameNs);
     ASSERT_TRUE(seen[i].has_hand);
     EXPECT_EQ(seen[i].hand, Hand::Right);  // the locomotion hand's frame, not the left one
     EXPECT_TRUE(seen[i].has_head);

@@ -22,19 +22,12 @@ namespace {
 using handloco::test::StickPose;
 using handloco::test::stick_hand;
 
-constexpr std::int64_t kFrameNs = 13'888'889;  // 72 Hz
 
-Pose at(Eigen::Vector3d position, Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity()) {
-  Pose p;
-  p.position = position;
-  p.orientation = orientation;
-  return p;
-}
 
 TEST(ReplayFrames, TheEyeIsTheViewTimesTheHead) {
   StepResult step;
-  step.view = at({1.0, 0.0, -2.0}, Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitY())));
-  const Pose head = at({0.5, 1.5, 0.0});
+  step.view = handloco::test::pose_at({1.0, 0.0, -2.0}, Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitY())));
+  const Pose head = handloco::test::pose_at({0.5, 1.5, 0.0});
   const ViewPose eye = eye_in_world(step, &head);
   // Yaw +90 degrees carries tracking +X onto world -Z.
   EXPECT_TRUE(eye.position.isApprox(Eigen::Vector3f(1.0f, 1.5f, -2.5f), 1e-5f)) << eye.position.transpose();
@@ -46,10 +39,10 @@ TEST(ReplayFrames, TheEyeIsTheViewTimesTheHead) {
 
 TEST(ReplayFrames, TheHandIsPlacedByTheSameViewAndColouredByTheMode) {
   StepResult step;
-  step.view = at({0.0, 0.0, -3.0});
+  step.view = handloco::test::pose_at({0.0, 0.0, -3.0});
   step.mode = Mode::Rotation;
   step.vignette = 0.4;
-  const HandFrame hand = stick_hand(StickPose::Fist, at({0.1, 1.0, -0.3}), 0);
+  const HandFrame hand = stick_hand(StickPose::Fist, handloco::test::pose_at({0.1, 1.0, -0.3}), 0);
   const ReplayStep s{0, &hand, nullptr, step};
   const FrameDesc desc = replay_frame_desc(s, ReplayFrameOptions{});
   ASSERT_TRUE(desc.hand.has_value());
@@ -79,9 +72,9 @@ TEST_F(VkReplayFrames, AFrameDuringTranslationShowsTheHandInTheTranslationColour
   std::vector<CaptureRow> rows;
   for (int i = 0; i < 72; ++i) {
     CaptureRow row;
-    row.frame = stick_hand(i < 36 ? StickPose::Fist : StickPose::Flat, at({0.1 * std::min(i, 35) / 35.0, 1.0, -0.3}),
-                           i * kFrameNs);
-    row.head = at({0.0, 1.2, 0.0});
+    row.frame = stick_hand(i < 36 ? StickPose::Fist : StickPose::Flat, handloco::test::pose_at({0.1 * std::min(i, 35) / 35.0, 1.0, -0.3}),
+                           i * handloco::test::kFrameNs);
+    row.head = handloco::test::pose_at({0.0, 1.2, 0.0});
     rows.push_back(row);
   }
   write_capture(dir / "session.capture.csv", CaptureMetadata{}, rows);

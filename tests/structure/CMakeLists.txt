@@ -16,13 +16,11 @@ endforeach()
 
 # core/'s stage folders use only the stages before them (docs/architecture.md),
 # and the check fails on a planted hand/ -> pipe/ include.
-set(layer_check ${PROJECT_SOURCE_DIR}/cmake/CheckCoreLayers.cmake)
-add_test(NAME structure.core_stages_include_only_earlier_stages
-  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}/core -P ${layer_check})
+# (structure.core_has_no_xr_vulkan_pcl_includes runs both checks on core/.)
 set(planted_layers ${HANDLOCO_TEST_INPUT_ROOT}/planted_bad_layers)
 file(WRITE ${planted_layers}/include/handloco/hand/joint.hpp "#pragma once\n#include \"handloco/pipe/pipeline.hpp\"\n")
 add_test(NAME structure.core_stage_check_catches_a_backward_include
-  COMMAND ${CMAKE_COMMAND} -DROOT=${planted_layers} -P ${layer_check})
+  COMMAND ${CMAKE_COMMAND} -DROOT=${planted_layers} -P ${check_script})
 set_tests_properties(structure.core_stage_check_catches_a_backward_include PROPERTIES
   PASS_REGULAR_EXPRESSION "hand/ uses pipe/")
 

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstring>
+#include <type_traits>
 
 #include "runtime.hpp"
 
@@ -242,46 +243,26 @@ XrResult check_state_query(XrSession handle, const XrActionStateGetInfo* info, X
   return XR_SUCCESS;
 }
 
-XrResult XRAPI_CALL get_boolean(XrSession handle, const XrActionStateGetInfo* info, XrActionStateBoolean* state) {
+// Every xrGetActionState*: a recording has no controllers, so after the
+// checks the state reads inactive, at rest, never changed.
+template <typename State, XrStructureType StateType, XrActionType ActionType>
+XrResult XRAPI_CALL get_state(XrSession handle, const XrActionStateGetInfo* info, State* state) {
   Lock lock(runtime_mutex());
-  if (state != nullptr && state->type != XR_TYPE_ACTION_STATE_BOOLEAN) return XR_ERROR_VALIDATION_FAILURE;
-  if (const XrResult r = check_state_query(handle, info, XR_ACTION_TYPE_BOOLEAN_INPUT, state); XR_FAILED(r)) return r;
-  state->currentState = XR_FALSE;
-  state->changedSinceLastSync = XR_FALSE;
-  state->lastChangeTime = 0;
+  if (state != nullptr && state->type != StateType) return XR_ERROR_VALIDATION_FAILURE;
+  if (const XrResult r = check_state_query(handle, info, ActionType, state); XR_FAILED(r)) return r;
+  if constexpr (!std::is_same_v<State, XrActionStatePose>) {
+    state->currentState = {};
+    state->changedSinceLastSync = XR_FALSE;
+    state->lastChangeTime = 0;
+  }
   state->isActive = XR_FALSE;
   return XR_SUCCESS;
 }
-
-XrResult XRAPI_CALL get_float(XrSession handle, const XrActionStateGetInfo* info, XrActionStateFloat* state) {
-  Lock lock(runtime_mutex());
-  if (state != nullptr && state->type != XR_TYPE_ACTION_STATE_FLOAT) return XR_ERROR_VALIDATION_FAILURE;
-  if (const XrResult r = check_state_query(handle, info, XR_ACTION_TYPE_FLOAT_INPUT, state); XR_FAILED(r)) return r;
-  state->currentState = 0.0f;
-  state->changedSinceLastSync = XR_FALSE;
-  state->lastChangeTime = 0;
-  state->isActive = XR_FALSE;
-  return XR_SUCCESS;
-}
-
-XrResult XRAPI_CALL get_vector2f(XrSession handle, const XrActionStateGetInfo* info, XrActionStateVector2f* state) {
-  Lock lock(runtime_mutex());
-  if (state != nullptr && state->type != XR_TYPE_ACTION_STATE_VECTOR2F) return XR_ERROR_VALIDATION_FAILURE;
-  if (const XrResult r = check_state_query(handle, info, XR_ACTION_TYPE_VECTOR2F_INPUT, state); XR_FAILED(r)) return r;
-  state->currentState = {0.0f, 0.0f};
-  state->changedSinceLastSync = XR_FALSE;
-  state->lastChangeTime = 0;
-  state->isActive = XR_FALSE;
-  return XR_SUCCESS;
-}
-
-XrResult XRAPI_CALL get_pose(XrSession handle, const XrActionStateGetInfo* info, XrActionStatePose* state) {
-  Lock lock(runtime_mutex());
-  if (state != nullptr && state->type != XR_TYPE_ACTION_STATE_POSE) return XR_ERROR_VALIDATION_FAILURE;
-  if (const XrResult r = check_state_query(handle, info, XR_ACTION_TYPE_POSE_INPUT, state); XR_FAILED(r)) return r;
-  state->isActive = XR_FALSE;
-  return XR_SUCCESS;
-}
+constexpr auto get_boolean = get_state<XrActionStateBoolean, XR_TYPE_ACTION_STATE_BOOLEAN, XR_ACTION_TYPE_BOOLEAN_INPUT>;
+constexpr auto get_float = get_state<XrActionStateFloat, XR_TYPE_ACTION_STATE_FLOAT, XR_ACTION_TYPE_FLOAT_INPUT>;
+constexpr auto get_vector2f =
+    get_state<XrActionStateVector2f, XR_TYPE_ACTION_STATE_VECTOR2F, XR_ACTION_TYPE_VECTOR2F_INPUT>;
+constexpr auto get_pose = get_state<XrActionStatePose, XR_TYPE_ACTION_STATE_POSE, XR_ACTION_TYPE_POSE_INPUT>;
 
 XrResult XRAPI_CALL create_action_space(XrSession handle, const XrActionSpaceCreateInfo* info, XrSpace* out) {
   Lock lock(runtime_mutex());

@@ -48,14 +48,7 @@ bool make_buffer(const VulkanContext& vulkan, VkDeviceSize size, ReadbackBuffer&
   out.coherent = type.has_value();
   if (!type) type = vulkan.memory_type(needs.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
   if (!type) return false;
-  VkMemoryAllocateInfo alloc{};
-  alloc.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
-  alloc.allocationSize = needs.size;
-  alloc.memoryTypeIndex = *type;
-  if (const VkResult r = vkAllocateMemory(vulkan.device, &alloc, nullptr, &out.memory); r != VK_SUCCESS) {
-    vulkan_failed("vkAllocateMemory", r);
-    return false;
-  }
+  if (!vulkan.allocate(needs, *type, out.memory)) return false;
   if (const VkResult r = vkBindBufferMemory(vulkan.device, out.buffer, out.memory, 0); r != VK_SUCCESS) {
     vulkan_failed("vkBindBufferMemory", r);
     return false;

@@ -65,6 +65,9 @@ struct VulkanContext {
   bool end_submit_wait();
   // A memory type among `type_bits` with `flags`; nullopt when none.
   std::optional<std::uint32_t> memory_type(std::uint32_t type_bits, VkMemoryPropertyFlags flags) const;
+  // Allocates `needs.size` bytes of memory type `type` into `out`; false (after
+  // a message on stderr) when vkAllocateMemory fails.
+  bool allocate(const VkMemoryRequirements& needs, std::uint32_t type, VkDeviceMemory& out) const;
 };
 
 // Creates the pool, command buffer and fence; nullptr (after a message) on failure.

@@ -63,14 +63,7 @@ bool create_image(const VulkanContext& vulkan, const VkImageCreateInfo& info, Sw
   vkGetImageMemoryRequirements(vulkan.device, out.image, &needs);
   const auto type = vulkan.memory_type(needs.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
   if (!type) return false;
-  VkMemoryAllocateInfo alloc{};
-  alloc.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
-  alloc.allocationSize = needs.size;
-  alloc.memoryTypeIndex = *type;
-  if (const VkResult r = vkAllocateMemory(vulkan.device, &alloc, nullptr, &out.memory); r != VK_SUCCESS) {
-    vulkan_failed("vkAllocateMemory", r);
-    return false;
-  }
+  if (!vulkan.allocate(needs, *type, out.memory)) return false;
   if (const VkResult r = vkBindImageMemory(vulkan.device, out.image, out.memory, 0); r != VK_SUCCESS) {
     vulkan_failed("vkBindImageMemory", r);
     return false;

@@ -112,4 +112,16 @@ std::optional<std::uint32_t> VulkanContext::memory_type(std::uint32_t type_bits,
   return std::nullopt;
 }
 
+bool VulkanContext::allocate(const VkMemoryRequirements& needs, std::uint32_t type, VkDeviceMemory& out) const {
+  VkMemoryAllocateInfo alloc{};
+  alloc.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
+  alloc.allocationSize = needs.size;
+  alloc.memoryTypeIndex = type;
+  if (const VkResult r = vkAllocateMemory(device, &alloc, nullptr, &out); r != VK_SUCCESS) {
+    vulkan_failed("vkAllocateMemory", r);
+    return false;
+  }
+  return true;
+}
+
 }  // namespace handloco::replay_runtime

@@ -89,9 +89,7 @@ XrResult XRAPI_CALL create_action_set(XrInstance handle, const XrActionSetCreate
   }
   auto set = std::make_unique<ActionSet>();
   set->name = info->actionSetName;
-  ActionSet* raw = set.get();
-  instance->action_sets.emplace(raw, std::move(set));
-  *out = reinterpret_cast<XrActionSet>(raw);
+  hand_out(instance->action_sets, std::move(set), out);
   return XR_SUCCESS;
 }
 
@@ -143,9 +141,7 @@ XrResult XRAPI_CALL create_action(XrActionSet handle, const XrActionCreateInfo* 
   action->set = set;
   action->name = info->actionName;
   action->type = info->actionType;
-  Action* raw = action.get();
-  set->actions.emplace(raw, std::move(action));
-  *out = reinterpret_cast<XrAction>(raw);
+  hand_out(set->actions, std::move(action), out);
   return XR_SUCCESS;
 }
 
@@ -281,9 +277,7 @@ XrResult XRAPI_CALL create_action_space(XrSession handle, const XrActionSpaceCre
   space->action_space = true;
   space->action = action;
   space->offset = from_xr(info->poseInActionSpace);
-  Space* raw = space.get();
-  session->spaces.emplace(raw, std::move(space));
-  *out = reinterpret_cast<XrSpace>(raw);
+  hand_out(session->spaces, std::move(space), out);
   return XR_SUCCESS;
 }
 

@@ -465,9 +465,7 @@ XrResult XRAPI_CALL create_reference_space(XrSession handle, const XrReferenceSp
   space->type = info->referenceSpaceType;
   space->offset = from_xr(info->poseInReferenceSpace);
   space->offset.orientation.normalize();
-  Space* raw = space.get();
-  session->spaces.emplace(raw, std::move(space));
-  *out = reinterpret_cast<XrSpace>(raw);
+  hand_out(session->spaces, std::move(space), out);
   return XR_SUCCESS;
 }
 
@@ -526,9 +524,7 @@ XrResult XRAPI_CALL create_hand_tracker(XrSession handle, const XrHandTrackerCre
   }
   auto tracker = std::make_unique<HandTracker>();
   tracker->hand = info->hand == XR_HAND_LEFT_EXT ? Hand::Left : Hand::Right;
-  HandTracker* raw = tracker.get();
-  session->trackers.emplace(raw, std::move(tracker));
-  *out = reinterpret_cast<XrHandTrackerEXT>(raw);
+  hand_out(session->trackers, std::move(tracker), out);
   return XR_SUCCESS;
 }
 

@@ -187,6 +187,15 @@ Swapchain* find_swapchain(XrSwapchain handle);
 ActionSet* find_action_set(XrActionSet handle);
 Action* find_action(XrAction handle);
 
+// Handles out: `owner` keeps `object` (keyed by its address) and the app gets
+// that address as the handle, which the find_* above check.
+template <typename Handle, typename T>
+void hand_out(std::map<T*, std::unique_ptr<T>>& owner, std::unique_ptr<T> object, Handle* out) {
+  T* raw = object.get();
+  owner.emplace(raw, std::move(object));
+  *out = reinterpret_cast<Handle>(raw);
+}
+
 // Capture-space pose of a space at XrTime t (nullopt: not locatable then).
 std::optional<Pose> locate_in_capture(const Instance& instance, const Space& space, XrTime t);
 XrPosef to_xr(const Pose& pose);

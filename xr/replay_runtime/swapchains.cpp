@@ -151,9 +151,7 @@ XrResult XRAPI_CALL create_swapchain(XrSession handle, const XrSwapchainCreateIn
     if (!create_image(vulkan, image, slot)) return XR_ERROR_RUNTIME_FAILURE;  // the destructor frees what was made
   }
   if (!initial_transition(vulkan, *swapchain)) return XR_ERROR_RUNTIME_FAILURE;
-  Swapchain* raw = swapchain.get();
-  session->swapchains.emplace(raw, std::move(swapchain));
-  *out = reinterpret_cast<XrSwapchain>(raw);
+  hand_out(session->swapchains, std::move(swapchain), out);
   return XR_SUCCESS;
 }
 

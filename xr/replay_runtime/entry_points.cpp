@@ -502,13 +502,7 @@ XrResult XRAPI_CALL locate_space(XrSpace space_handle, XrSpace base_handle, XrTi
   return XR_SUCCESS;
 }
 
-XrResult XRAPI_CALL destroy_space(XrSpace handle) {
-  Lock lock(runtime_mutex());
-  Space* space = find_space(handle);
-  if (space == nullptr) return XR_ERROR_HANDLE_INVALID;
-  current_instance()->session->spaces.erase(space);
-  return XR_SUCCESS;
-}
+constexpr auto destroy_space = destroy_session_object<XrSpace, find_space, &Session::spaces>;
 
 // --- XR_EXT_hand_tracking ---
 
@@ -528,13 +522,7 @@ XrResult XRAPI_CALL create_hand_tracker(XrSession handle, const XrHandTrackerCre
   return XR_SUCCESS;
 }
 
-XrResult XRAPI_CALL destroy_hand_tracker(XrHandTrackerEXT handle) {
-  Lock lock(runtime_mutex());
-  HandTracker* tracker = find_tracker(handle);
-  if (tracker == nullptr) return XR_ERROR_HANDLE_INVALID;
-  current_instance()->session->trackers.erase(tracker);
-  return XR_SUCCESS;
-}
+constexpr auto destroy_hand_tracker = destroy_session_object<XrHandTrackerEXT, find_tracker, &Session::trackers>;
 
 XrResult XRAPI_CALL locate_hand_joints(XrHandTrackerEXT handle, const XrHandJointsLocateInfoEXT* info,
                                        XrHandJointLocationsEXT* locations) {

@@ -196,6 +196,18 @@ void hand_out(std::map<T*, std::unique_ptr<T>>& owner, std::unique_ptr<T> object
   *out = reinterpret_cast<Handle>(raw);
 }
 
+// xrDestroy* of what the session owns (spaces, hand trackers, swapchains):
+// XR_ERROR_HANDLE_INVALID unless `find` knows the handle, else the session's
+// `owned` map drops (and so destroys) the object.
+template <typename Handle, auto find, auto owned>
+XrResult XRAPI_CALL destroy_session_object(Handle handle) {
+  std::lock_guard<std::mutex> lock(runtime_mutex());
+  auto* object = find(handle);
+  if (object == nullptr) return XR_ERROR_HANDLE_INVALID;
+  (current_instance()->session.get()->*owned).erase(object);
+  return XR_SUCCESS;
+}
+
 // Capture-space pose of a space at XrTime t (nullopt: not locatable then).
 std::optional<Pose> locate_in_capture(const Instance& instance, const Space& space, XrTime t);
 XrPosef to_xr(const Pose& pose);

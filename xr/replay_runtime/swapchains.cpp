@@ -155,13 +155,7 @@ XrResult XRAPI_CALL create_swapchain(XrSession handle, const XrSwapchainCreateIn
   return XR_SUCCESS;
 }
 
-XrResult XRAPI_CALL destroy_swapchain(XrSwapchain handle) {
-  Lock lock(runtime_mutex());
-  Swapchain* swapchain = find_swapchain(handle);
-  if (swapchain == nullptr) return XR_ERROR_HANDLE_INVALID;
-  current_instance()->session->swapchains.erase(swapchain);
-  return XR_SUCCESS;
-}
+constexpr auto destroy_swapchain = destroy_session_object<XrSwapchain, find_swapchain, &Session::swapchains>;
 
 XrResult XRAPI_CALL enumerate_swapchain_images(XrSwapchain handle, uint32_t capacity, uint32_t* count,
                                                XrSwapchainImageBaseHeader* images) {

@@ -84,18 +84,16 @@ struct Outputs {
   float* curvature;          // null: none
 };
 
-// The hot loop: every branch but the finiteness test is the same for all points.
-template <bool kSwap>
-std::size_t decode_fast(const CloudFieldMap& map, const std::byte* data, std::size_t count, Outputs out) {
-  const std::byte* px = data + map.x.offset;
-  const std::byte* py = data + map.y.offset;
-  const std::byte* pz = data + map.z.offset;
-  const std::size_t sx = map.x.step, sy = map.y.step, sz = map.z.step;
+// The one point loop of both paths: `field` reads point i of a coordinate,
+// normal or curvature field as float, `channel` a colour channel as 0..255.
+template <typename Field, typename Channel>
+std::size_t decode_points(const CloudFieldMap& map, const std::byte* data, std::size_t count, bool swap, Outputs out,
+                          Field field, Channel channel) {
   std::size_t kept = 0;
   for (std::size_t i = 0; i < count; ++i) {
-    const float x = load_raw<float>(px + i * sx, kSwap);
-    const float y = load_raw<float>(py + i * sy, kSwap);
-    const float z = load_raw<float>(pz + i * sz, kSwap);
+    const float x = field(map.x, i);
+    const float y = field(map.y, i);
+    const float z = field(map.z, i);
     if (!(std::isfinite(x) && std::isfinite(y) && std::isfinite(z))) continue;
     CloudVertex& v = out.vertices[kept];
     v.x = x;
@@ -106,56 +104,11 @@ std::size_t decode_fast(const CloudFieldMap& map, const std::byte* data, std::si
         v.r = v.g = v.b = v.a = 255;
         break;
       case ColourSource::Channels:
-        v.r = load_raw<std::uint8_t>(data + map.red.offset + i * map.red.step, kSwap);
-        v.g = load_raw<std::uint8_t>(data + map.green.offset + i * map.green.step, kSwap);
-        v.b = load_raw<std::uint8_t>(data + map.blue.offset + i * map.blue.step, kSwap);
-        v.a = map.alpha ? load_raw<std::uint8_t>(data + map.alpha->offset + i * map.alpha->step, kSwap) : std::uint8_t{255};
+        v.r = channel(map.red, i);
+        v.g = channel(map.green, i);
+        v.b = channel(map.blue, i);
+        v.a = map.alpha ? channel(*map.alpha, i) : std::uint8_t{255};
         break;
-      case ColourSource::PackedRgb:
-      case ColourSource::PackedRgba:
-        unpack_colour(load_raw<std::uint32_t>(data + map.packed.offset + i * map.packed.step, kSwap),
-                      map.colour == ColourSource::PackedRgba, v);
-        break;
-    }
-    if (out.normals != nullptr) {
-      out.normals[kept] = {load_raw<float>(data + map.normal_x->offset + i * map.normal_x->step, kSwap),
-                           load_raw<float>(data + map.normal_y->offset + i * map.normal_y->step, kSwap),
-                           load_raw<float>(data + map.normal_z->offset + i * map.normal_z->step, kSwap)};
-    }
-    if (out.curvature != nullptr) {
-      out.curvature[kept] = load_raw<float>(data + map.curvature->offset + i * map.curvature->step, kSwap);
-    }
-    ++kept;
-  }
-  return kept;
-}
-
-// Any allowed type (double coordinates, uint16 or float colour channels, ...).
-std::size_t decode_general(const CloudFieldMap& map, const std::byte* data, std::size_t count, bool swap, Outputs out) {
-  auto value = [&](const FieldAccess& f, std::size_t i) { return load_as_double(f, data + f.offset + i * f.step, swap); };
-  std::size_t kept = 0;
-  for (std::size_t i = 0; i < count; ++i) {
-    // Converted to float first, so a double beyond float's range counts as infinite.
-    const float x = static_cast<float>(value(map.x, i));
-    const float y = static_cast<float>(value(map.y, i));
-    const float z = static_cast<float>(value(map.z, i));
-    if (!(std::isfinite(x) && std::isfinite(y) && std::isfinite(z))) continue;
-    CloudVertex& v = out.vertices[kept];
-    v.x = x;
-    v.y = y;
-    v.z = z;
-    switch (map.colour) {
-      case ColourSource::None:
-        v.r = v.g = v.b = v.a = 255;
-        break;
-      case ColourSource::Channels: {
-        auto channel = [&](const FieldAccess& f) { return load_channel(f, data + f.offset + i * f.step, swap); };
-        v.r = channel(map.red);
-        v.g = channel(map.green);
-        v.b = channel(map.blue);
-        v.a = map.alpha ? channel(*map.alpha) : std::uint8_t{255};
-        break;
-      }
       case ColourSource::PackedRgb:
       case ColourSource::PackedRgba:
         unpack_colour(load_raw<std::uint32_t>(data + map.packed.offset + i * map.packed.step, swap),
@@ -163,13 +116,36 @@ std::size_t decode_general(const CloudFieldMap& map, const std::byte* data, std:
         break;
     }
     if (out.normals != nullptr) {
-      out.normals[kept] = {static_cast<float>(value(*map.normal_x, i)), static_cast<float>(value(*map.normal_y, i)),
-                           static_cast<float>(value(*map.normal_z, i))};
+      out.normals[kept] = {field(*map.normal_x, i), field(*map.normal_y, i), field(*map.normal_z, i)};
     }
-    if (out.curvature != nullptr) out.curvature[kept] = static_cast<float>(value(*map.curvature, i));
+    if (out.curvature != nullptr) out.curvature[kept] = field(*map.curvature, i);
     ++kept;
   }
   return kept;
+}
+
+// The hot path: fixed-type loads (float32 fields, uint8 channels), the byte
+// order a template argument, so every branch but the finiteness test is the
+// same for all points.
+template <bool kSwap>
+std::size_t decode_fast(const CloudFieldMap& map, const std::byte* data, std::size_t count, Outputs out) {
+  return decode_points(
+      map, data, count, kSwap, out,
+      [data](const FieldAccess& f, std::size_t i) { return load_raw<float>(data + f.offset + i * f.step, kSwap); },
+      [data](const FieldAccess& f, std::size_t i) {
+        return load_raw<std::uint8_t>(data + f.offset + i * f.step, kSwap);
+      });
+}
+
+// Any allowed type (double coordinates, uint16 or float colour channels, ...).
+std::size_t decode_general(const CloudFieldMap& map, const std::byte* data, std::size_t count, bool swap, Outputs out) {
+  return decode_points(
+      map, data, count, swap, out,
+      // Converted to float first, so a double beyond float's range counts as infinite.
+      [&](const FieldAccess& f, std::size_t i) {
+        return static_cast<float>(load_as_double(f, data + f.offset + i * f.step, swap));
+      },
+      [&](const FieldAccess& f, std::size_t i) { return load_channel(f, data + f.offset + i * f.step, swap); });
 }
 
 }  // namespace

@@ -109,6 +109,24 @@ void set_colour(PointT& p, const CloudVertex& v) {
   p.a = v.a;
 }
 
+// The cloud as PCL points of PointT, saved: position and colour, and what
+// `rest(point, i)` sets.
+template <typename PointT, typename Rest>
+void save_as(const PointCloud& cloud, const std::string& file, PclFileFormat format, Rest rest) {
+  pcl::PointCloud<PointT> out;
+  out.resize(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const CloudVertex& v = cloud.vertices[i];
+    PointT& p = out[i];
+    p.x = v.x;
+    p.y = v.y;
+    p.z = v.z;
+    set_colour(p, v);
+    rest(p, i);
+  }
+  save_typed(out, file, format);
+}
+
 }  // namespace
 
 PointCloud load_point_cloud_with_pcl(const std::filesystem::path& path) {
@@ -131,43 +149,16 @@ void save_point_cloud_with_pcl(const PointCloud& cloud, const std::filesystem::p
   check_consistent(cloud);
   const std::string file = path.string();
   if (cloud.has_normals()) {
-    pcl::PointCloud<pcl::PointXYZRGBNormal> out;
-    out.resize(cloud.size());
-    for (std::size_t i = 0; i < cloud.size(); ++i) {
-      const CloudVertex& v = cloud.vertices[i];
-      auto& p = out[i];
-      p.x = v.x;
-      p.y = v.y;
-      p.z = v.z;
-      set_colour(p, v);
+    save_as<pcl::PointXYZRGBNormal>(cloud, file, format, [&](pcl::PointXYZRGBNormal& p, std::size_t i) {
       p.normal_x = cloud.normals[i].x();
       p.normal_y = cloud.normals[i].y();
       p.normal_z = cloud.normals[i].z();
       p.curvature = cloud.has_curvature() ? cloud.curvature[i] : 0.0f;
-    }
-    save_typed(out, file, format);
+    });
   } else if (alpha) {
-    pcl::PointCloud<pcl::PointXYZRGBA> out;
-    out.resize(cloud.size());
-    for (std::size_t i = 0; i < cloud.size(); ++i) {
-      const CloudVertex& v = cloud.vertices[i];
-      out[i].x = v.x;
-      out[i].y = v.y;
-      out[i].z = v.z;
-      set_colour(out[i], v);
-    }
-    save_typed(out, file, format);
+    save_as<pcl::PointXYZRGBA>(cloud, file, format, [](pcl::PointXYZRGBA&, std::size_t) {});
   } else {
-    pcl::PointCloud<pcl::PointXYZRGB> out;
-    out.resize(cloud.size());
-    for (std::size_t i = 0; i < cloud.size(); ++i) {
-      const CloudVertex& v = cloud.vertices[i];
-      out[i].x = v.x;
-      out[i].y = v.y;
-      out[i].z = v.z;
-      set_colour(out[i], v);
-    }
-    save_typed(out, file, format);
+    save_as<pcl::PointXYZRGB>(cloud, file, format, [](pcl::PointXYZRGB&, std::size_t) {});
   }
 }
 

@@ -13,6 +13,14 @@ std::string version_text(XrVersion v) {
   return std::to_string(XR_VERSION_MAJOR(v)) + "." + std::to_string(XR_VERSION_MINOR(v));
 }
 
+// xrCreateVulkan{Instance,Device}KHR hand back the Vulkan call's own result:
+// VulkanUnavailable unless it succeeded.
+void check_vulkan_result(VkResult result, const std::string& call) {
+  if (result != VK_SUCCESS) {
+    throw vulkan::VulkanUnavailable(call + " failed (VkResult " + std::to_string(result) + ")");
+  }
+}
+
 }  // namespace
 
 std::shared_ptr<const vulkan::DeviceHooks> runtime_device_hooks(const Instance& instance) {
@@ -48,10 +56,7 @@ std::shared_ptr<const vulkan::DeviceHooks> runtime_device_hooks(const Instance& 
     VkInstance vk_instance = VK_NULL_HANDLE;
     VkResult vk_result = VK_SUCCESS;
     HANDLOCO_XR_CHECK(create_instance(xr_instance, &create, &vk_instance, &vk_result));
-    if (vk_result != VK_SUCCESS) {
-      throw vulkan::VulkanUnavailable("vkCreateInstance through xrCreateVulkanInstanceKHR failed (VkResult " +
-                                      std::to_string(vk_result) + ")");
-    }
+    check_vulkan_result(vk_result, "vkCreateInstance through xrCreateVulkanInstanceKHR");
     return vk_instance;
   };
   hooks->physical_device = [=](VkInstance vk_instance) {
@@ -71,10 +76,7 @@ std::shared_ptr<const vulkan::DeviceHooks> runtime_device_hooks(const Instance& 
     VkDevice device = VK_NULL_HANDLE;
     VkResult vk_result = VK_SUCCESS;
     HANDLOCO_XR_CHECK(create_device(xr_instance, &create, &device, &vk_result));
-    if (vk_result != VK_SUCCESS) {
-      throw vulkan::VulkanUnavailable("vkCreateDevice through xrCreateVulkanDeviceKHR failed (VkResult " +
-                                      std::to_string(vk_result) + ")");
-    }
+    check_vulkan_result(vk_result, "vkCreateDevice through xrCreateVulkanDeviceKHR");
     return device;
   };
   return hooks;

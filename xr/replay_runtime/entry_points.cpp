@@ -147,21 +147,30 @@ XrResult XRAPI_CALL poll_event(XrInstance handle, XrEventDataBuffer* event) {
   return XR_SUCCESS;
 }
 
+// The enumerant's name from the registry's list, or null for a value not in it.
+#define HANDLOCO_NAME_CASE(n, v) \
+  case n:                        \
+    return #n;
+const char* enum_name(XrResult value) {
+  switch (value) {
+    XR_LIST_ENUM_XrResult(HANDLOCO_NAME_CASE)
+    default:
+      return nullptr;
+  }
+}
+const char* enum_name(XrStructureType value) {
+  switch (value) {
+    XR_LIST_ENUM_XrStructureType(HANDLOCO_NAME_CASE)
+    default:
+      return nullptr;
+  }
+}
+#undef HANDLOCO_NAME_CASE
+
 XrResult XRAPI_CALL result_to_string(XrInstance handle, XrResult value, char buffer[XR_MAX_RESULT_STRING_SIZE]) {
   Lock lock(runtime_mutex());
   if (find_instance(handle) == nullptr) return XR_ERROR_HANDLE_INVALID;
-  const char* name = nullptr;
-  switch (value) {
-#define HANDLOCO_RESULT_CASE(n, v) \
-  case n:                         \
-    name = #n;                    \
-    break;
-    XR_LIST_ENUM_XrResult(HANDLOCO_RESULT_CASE)
-#undef HANDLOCO_RESULT_CASE
-    default:
-      break;
-  }
-  if (name != nullptr) {
+  if (const char* name = enum_name(value); name != nullptr) {
     std::strncpy(buffer, name, XR_MAX_RESULT_STRING_SIZE - 1);
   } else {
     std::snprintf(buffer, XR_MAX_RESULT_STRING_SIZE, "XR_%s_%d", value < 0 ? "UNKNOWN_FAILURE" : "UNKNOWN_SUCCESS",
@@ -175,18 +184,7 @@ XrResult XRAPI_CALL structure_type_to_string(XrInstance handle, XrStructureType 
                                              char buffer[XR_MAX_STRUCTURE_NAME_SIZE]) {
   Lock lock(runtime_mutex());
   if (find_instance(handle) == nullptr) return XR_ERROR_HANDLE_INVALID;
-  const char* name = nullptr;
-  switch (value) {
-#define HANDLOCO_TYPE_CASE(n, v) \
-  case n:                       \
-    name = #n;                  \
-    break;
-    XR_LIST_ENUM_XrStructureType(HANDLOCO_TYPE_CASE)
-#undef HANDLOCO_TYPE_CASE
-    default:
-      break;
-  }
-  if (name != nullptr) {
+  if (const char* name = enum_name(value); name != nullptr) {
     std::strncpy(buffer, name, XR_MAX_STRUCTURE_NAME_SIZE - 1);
   } else {
     std::snprintf(buffer, XR_MAX_STRUCTURE_NAME_SIZE, "XR_UNKNOWN_STRUCTURE_TYPE_%d", static_cast<int>(value));

@@ -6,6 +6,21 @@
 
 namespace handloco::vulkan::detail {
 
+namespace {
+
+// Memory of a type with `flags` for what `needs` describes; vk_check's error names `what`.
+VkDeviceMemory allocate(const VkContext& context, const VkMemoryRequirements& needs, VkMemoryPropertyFlags flags,
+                        const char* what) {
+  VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  alloc.allocationSize = needs.size;
+  alloc.memoryTypeIndex = context.memory_type(needs.memoryTypeBits, flags);
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  vk_check(vkAllocateMemory(context.device, &alloc, nullptr, &memory), what);
+  return memory;
+}
+
+}  // namespace
+
 Buffer create_buffer(const VkContext& context, VkDeviceSize size, VkBufferUsageFlags usage, bool host_visible) {
   Buffer out;
   out.size = size;
@@ -16,13 +31,11 @@ Buffer create_buffer(const VkContext& context, VkDeviceSize size, VkBufferUsageF
   vk_check(vkCreateBuffer(context.device, &info, nullptr, &out.buffer), "vkCreateBuffer");
   VkMemoryRequirements needs;
   vkGetBufferMemoryRequirements(context.device, out.buffer, &needs);
-  VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-  alloc.allocationSize = needs.size;
   try {
-    alloc.memoryTypeIndex = context.memory_type(
-        needs.memoryTypeBits, host_visible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
-                                           : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    vk_check(vkAllocateMemory(context.device, &alloc, nullptr, &out.memory), "vkAllocateMemory (buffer)");
+    out.memory = allocate(context, needs,
+                          host_visible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
+                                       : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT,
+                          "vkAllocateMemory (buffer)");
     vk_check(vkBindBufferMemory(context.device, out.buffer, out.memory, 0), "vkBindBufferMemory");
     if (host_visible) vk_check(vkMapMemory(context.device, out.memory, 0, VK_WHOLE_SIZE, 0, &out.mapped), "vkMapMemory");
   } catch (...) {
@@ -72,10 +85,7 @@ Image create_image(const VkContext& context, VkFormat format, std::uint32_t widt
   try {
     VkMemoryRequirements needs;
     vkGetImageMemoryRequirements(context.device, out.image, &needs);
-    VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    alloc.allocationSize = needs.size;
-    alloc.memoryTypeIndex = context.memory_type(needs.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    vk_check(vkAllocateMemory(context.device, &alloc, nullptr, &out.memory), "vkAllocateMemory (image)");
+    out.memory = allocate(context, needs, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, "vkAllocateMemory (image)");
     vk_check(vkBindImageMemory(context.device, out.image, out.memory, 0), "vkBindImageMemory");
 
     VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};

@@ -512,15 +512,9 @@ void Renderer::Impl::record(const FrameDesc& desc, RasterPath path, const std::v
 // the target image (taken from its layout into TRANSFER_DST_OPTIMAL and back).
 void Renderer::Impl::record_copy_out(const ImageTarget* target) {
   const VkExtent3D extent{targets.width, targets.height, 1};
-  VkImageMemoryBarrier to_copy{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
-  to_copy.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
-  to_copy.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
-  to_copy.oldLayout = VK_IMAGE_LAYOUT_GENERAL;
-  to_copy.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-  to_copy.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  to_copy.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  to_copy.image = targets.output.image;
-  to_copy.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, targets.layers};
+  const VkImageMemoryBarrier to_copy =
+      layout_barrier(targets.output.image, VK_IMAGE_ASPECT_COLOR_BIT, targets.layers, VK_IMAGE_LAYOUT_GENERAL,
+                     VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT);
   if (target == nullptr) {
     vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0,
                          nullptr, 1, &to_copy);

@@ -96,15 +96,9 @@ Image create_image(const VkContext& context, VkFormat format, std::uint32_t widt
     vk_check(vkCreateImageView(context.device, &view, nullptr, &out.view), "vkCreateImageView");
 
     context.run_once([&](VkCommandBuffer cmd) {
-      VkImageMemoryBarrier barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
-      barrier.srcAccessMask = 0;
-      barrier.dstAccessMask = VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT;
-      barrier.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-      barrier.newLayout = VK_IMAGE_LAYOUT_GENERAL;
-      barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-      barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-      barrier.image = out.image;
-      barrier.subresourceRange = {aspect, 0, 1, 0, layers};
+      const VkImageMemoryBarrier barrier =
+          layout_barrier(out.image, aspect, layers, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, 0,
+                         VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT);
       vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 0, nullptr, 0,
                            nullptr, 1, &barrier);
     });
@@ -113,6 +107,20 @@ Image create_image(const VkContext& context, VkFormat format, std::uint32_t widt
     throw;
   }
   return out;
+}
+
+VkImageMemoryBarrier layout_barrier(VkImage image, VkImageAspectFlags aspect, std::uint32_t layers, VkImageLayout from,
+                                    VkImageLayout to, VkAccessFlags src, VkAccessFlags dst) {
+  VkImageMemoryBarrier barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+  barrier.srcAccessMask = src;
+  barrier.dstAccessMask = dst;
+  barrier.oldLayout = from;
+  barrier.newLayout = to;
+  barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  barrier.image = image;
+  barrier.subresourceRange = {aspect, 0, 1, 0, layers};
+  return barrier;
 }
 
 void destroy(const VkContext& context, Image& image) {

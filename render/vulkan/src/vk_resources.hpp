@@ -35,4 +35,9 @@ Image create_image(const VkContext& context, VkFormat format, std::uint32_t widt
                    std::uint32_t layers, VkImageUsageFlags usage, VkImageAspectFlags aspect);
 void destroy(const VkContext& context, Image& image);
 
+// A barrier taking `layers` layers of `image` (its `aspect`) from layout `from` to `to`,
+// with no queue family transfer.
+VkImageMemoryBarrier layout_barrier(VkImage image, VkImageAspectFlags aspect, std::uint32_t layers, VkImageLayout from,
+                                    VkImageLayout to, VkAccessFlags src, VkAccessFlags dst);
+
 }  // namespace handloco::vulkan::detail

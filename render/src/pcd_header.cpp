@@ -2,6 +2,7 @@
 
 #include "handloco/render/pcd_header.hpp"
 
+#include <array>
 #include <optional>
 
 #include "handloco/input_error.hpp"
@@ -112,15 +113,10 @@ PcdHeader parse_pcd_header(std::string_view head, std::uint64_t file_size, const
       if (words.size() != 8) lines.fail("VIEWPOINT needs 7 values (tx ty tz qw qx qy qz)");
     } else if (keyword == "DATA") {
       if (words.size() != 2) lines.fail("DATA needs one encoding (ascii, binary or binary_compressed)");
-      if (words[1] == "ascii") {
-        header.encoding = PcdEncoding::Ascii;
-      } else if (words[1] == "binary") {
-        header.encoding = PcdEncoding::Binary;
-      } else if (words[1] == "binary_compressed") {
-        header.encoding = PcdEncoding::BinaryCompressed;
-      } else {
-        lines.fail("unknown DATA encoding " + quote_word(words[1]) + " (ascii, binary or binary_compressed)");
-      }
+      constexpr std::array kEncodings{PcdEncoding::Ascii, PcdEncoding::Binary, PcdEncoding::BinaryCompressed};
+      const auto encoding = from_name(words[1], kEncodings, pcd_encoding_name);
+      if (!encoding) lines.fail("unknown DATA encoding " + quote_word(words[1]) + " (ascii, binary or binary_compressed)");
+      header.encoding = *encoding;
       header.data_offset = lines.offset();
       header.data_line = lines.line_number();
       break;

@@ -75,15 +75,12 @@ PlyHeader parse_ply_header(std::string_view head, std::uint64_t file_size, const
     if (keyword == "format") {
       if (have_format) lines.fail("a second format line");
       if (words.size() != 3) lines.fail("format line needs an encoding and a version, e.g. 'format binary_little_endian 1.0'");
-      if (words[1] == "ascii") {
-        header.encoding = PlyEncoding::Ascii;
-      } else if (words[1] == "binary_little_endian") {
-        header.encoding = PlyEncoding::BinaryLittleEndian;
-      } else if (words[1] == "binary_big_endian") {
-        header.encoding = PlyEncoding::BinaryBigEndian;
-      } else {
+      constexpr std::array kEncodings{PlyEncoding::Ascii, PlyEncoding::BinaryLittleEndian, PlyEncoding::BinaryBigEndian};
+      const auto encoding = from_name(words[1], kEncodings, ply_encoding_name);
+      if (!encoding) {
         lines.fail("unknown PLY format " + quote_word(words[1]) + " (ascii, binary_little_endian or binary_big_endian)");
       }
+      header.encoding = *encoding;
       if (words[2] != "1.0" && words[2] != "1") lines.fail("unsupported PLY version " + quote_word(words[2]) + " (1.0)");
       have_format = true;
       continue;

@@ -4,6 +4,7 @@
 // (a NUL or other control byte means binary data where a header line should
 // be), and the line number travels with it for file:line errors.
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -52,5 +53,14 @@ std::optional<std::uint64_t> parse_count(std::string_view word);
 
 // `text` quoted for an error message, shortened when long and with control bytes escaped.
 std::string quote_word(std::string_view text);
+
+// The one of `values` whose name (`name_of(value)`) is `word`; nullopt when none is.
+template <typename Enum, std::size_t N, typename NameOf>
+std::optional<Enum> from_name(std::string_view word, const std::array<Enum, N>& values, NameOf name_of) {
+  for (const Enum value : values) {
+    if (name_of(value) == word) return value;
+  }
+  return std::nullopt;
+}
 
 }  // namespace handloco::render

@@ -127,6 +127,20 @@ std::unique_ptr<Instance>& current_instance() {
   return instance;
 }
 
+namespace {
+
+// What the session owns (spaces, swapchains, hand trackers): the object a
+// handle names when the session's `owned` map holds it, else null.
+template <typename T, typename Handle>
+T* find_in_session(Handle handle, std::map<T*, std::unique_ptr<T>> Session::*owned) {
+  Instance* instance = current_instance().get();
+  if (instance == nullptr || !instance->session) return nullptr;
+  auto* object = reinterpret_cast<T*>(handle);
+  return (instance->session.get()->*owned).count(object) != 0 ? object : nullptr;
+}
+
+}  // namespace
+
 Instance* find_instance(XrInstance handle) {
   Instance* live = current_instance().get();
   return live != nullptr && reinterpret_cast<Instance*>(handle) == live ? live : nullptr;
@@ -138,19 +152,9 @@ Session* find_session(XrSession handle) {
   return reinterpret_cast<Session*>(handle) == instance->session.get() ? instance->session.get() : nullptr;
 }
 
-Space* find_space(XrSpace handle) {
-  Instance* instance = current_instance().get();
-  if (instance == nullptr || !instance->session) return nullptr;
-  auto* space = reinterpret_cast<Space*>(handle);
-  return instance->session->spaces.count(space) != 0 ? space : nullptr;
-}
+Space* find_space(XrSpace handle) { return find_in_session(handle, &Session::spaces); }
 
-Swapchain* find_swapchain(XrSwapchain handle) {
-  Instance* instance = current_instance().get();
-  if (instance == nullptr || !instance->session) return nullptr;
-  auto* swapchain = reinterpret_cast<Swapchain*>(handle);
-  return instance->session->swapchains.count(swapchain) != 0 ? swapchain : nullptr;
-}
+Swapchain* find_swapchain(XrSwapchain handle) { return find_in_session(handle, &Session::swapchains); }
 
 ActionSet* find_action_set(XrActionSet handle) {
   Instance* instance = current_instance().get();
@@ -169,12 +173,7 @@ Action* find_action(XrAction handle) {
   return nullptr;
 }
 
-HandTracker* find_tracker(XrHandTrackerEXT handle) {
-  Instance* instance = current_instance().get();
-  if (instance == nullptr || !instance->session) return nullptr;
-  auto* tracker = reinterpret_cast<HandTracker*>(handle);
-  return instance->session->trackers.count(tracker) != 0 ? tracker : nullptr;
-}
+HandTracker* find_tracker(XrHandTrackerEXT handle) { return find_in_session(handle, &Session::trackers); }
 
 XrTime Instance::frame_time(std::int64_t k) const {
   return timeline.first_t_ns() + time_offset + std::llround(static_cast<double>(k) * 1e9 / rate_hz);

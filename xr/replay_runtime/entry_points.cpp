@@ -147,21 +147,30 @@ XrResult XRAPI_CALL poll_event(XrInstance handle, XrEventDataBuffer* event) {
   return XR_SUCCESS;
 }
 
+// The enumerant's name from the registry's list, or null for a value not in it.
+#define HANDLOCO_NAME_CASE(n, v) \
+  case n:                        \
+    return #n;
+const char* enum_name(XrResult value) {
+  switch (value) {
+    XR_LIST_ENUM_XrResult(HANDLOCO_NAME_CASE)
+    default:
+      return nullptr;
+  }
+}
+const char* enum_name(XrStructureType value) {
+  switch (value) {
+    XR_LIST_ENUM_XrStructureType(HANDLOCO_NAME_CASE)
+    default:
+      return nullptr;
+  }
+}
+#undef HANDLOCO_NAME_CASE
+
 XrResult XRAPI_CALL result_to_string(XrInstance handle, XrResult value, char buffer[XR_MAX_RESULT_STRING_SIZE]) {
   Lock lock(runtime_mutex());
   if (find_instance(handle) == nullptr) return XR_ERROR_HANDLE_INVALID;
-  const char* name = nullptr;
-  switch (value) {
-#define HANDLOCO_RESULT_CASE(n, v) \
-  case n:                         \
-    name = #n;                    \
-    break;
-    XR_LIST_ENUM_XrResult(HANDLOCO_RESULT_CASE)
-#undef HANDLOCO_RESULT_CASE
-    default:
-      break;
-  }
-  if (name != nullptr) {
+  if (const char* name = enum_name(value); name != nullptr) {
     std::strncpy(buffer, name, XR_MAX_RESULT_STRING_SIZE - 1);
   } else {
     std::snprintf(buffer, XR_MAX_RESULT_STRING_SIZE, "XR_%s_%d", value < 0 ? "UNKNOWN_FAILURE" : "UNKNOWN_SUCCESS",
@@ -175,18 +184,7 @@ XrResult XRAPI_CALL structure_type_to_string(XrInstance handle, XrStructureType 
                                              char buffer[XR_MAX_STRUCTURE_NAME_SIZE]) {
   Lock lock(runtime_mutex());
   if (find_instance(handle) == nullptr) return XR_ERROR_HANDLE_INVALID;
-  const char* name = nullptr;
-  switch (value) {
-#define HANDLOCO_TYPE_CASE(n, v) \
-  case n:                       \
-    name = #n;                  \
-    break;
-    XR_LIST_ENUM_XrStructureType(HANDLOCO_TYPE_CASE)
-#undef HANDLOCO_TYPE_CASE
-    default:
-      break;
-  }
-  if (name != nullptr) {
+  if (const char* name = enum_name(value); name != nullptr) {
     std::strncpy(buffer, name, XR_MAX_STRUCTURE_NAME_SIZE - 1);
   } else {
     std::snprintf(buffer, XR_MAX_STRUCTURE_NAME_SIZE, "XR_UNKNOWN_STRUCTURE_TYPE_%d", static_cast<int>(value));
@@ -465,9 +463,7 @@ XrResult XRAPI_CALL create_reference_space(XrSession handle, const XrReferenceSp
   space->type = info->referenceSpaceType;
   space->offset = from_xr(info->poseInReferenceSpace);
   space->offset.orientation.normalize();
-  Space* raw = space.get();
-  session->spaces.emplace(raw, std::move(space));
-  *out = reinterpret_cast<XrSpace>(raw);
+  hand_out(session->spaces, std::move(space), out);
   return XR_SUCCESS;
 }
 
@@ -504,13 +500,7 @@ XrResult XRAPI_CALL locate_space(XrSpace space_handle, XrSpace base_handle, XrTi
   return XR_SUCCESS;
 }
 
-XrResult XRAPI_CALL destroy_space(XrSpace handle) {
-  Lock lock(runtime_mutex());
-  Space* space = find_space(handle);
-  if (space == nullptr) return XR_ERROR_HANDLE_INVALID;
-  current_instance()->session->spaces.erase(space);
-  return XR_SUCCESS;
-}
+constexpr auto destroy_space = destroy_session_object<XrSpace, find_space, &Session::spaces>;
 
 // --- XR_EXT_hand_tracking ---
 
@@ -526,19 +516,11 @@ XrResult XRAPI_CALL create_hand_tracker(XrSession handle, const XrHandTrackerCre
   }
   auto tracker = std::make_unique<HandTracker>();
   tracker->hand = info->hand == XR_HAND_LEFT_EXT ? Hand::Left : Hand::Right;
-  HandTracker* raw = tracker.get();
-  session->trackers.emplace(raw, std::move(tracker));
-  *out = reinterpret_cast<XrHandTrackerEXT>(raw);
+  hand_out(session->trackers, std::move(tracker), out);
   return XR_SUCCESS;
 }
 
-XrResult XRAPI_CALL destroy_hand_tracker(XrHandTrackerEXT handle) {
-  Lock lock(runtime_mutex());
-  HandTracker* tracker = find_tracker(handle);
-  if (tracker == nullptr) return XR_ERROR_HANDLE_INVALID;
-  current_instance()->session->trackers.erase(tracker);
-  return XR_SUCCESS;
-}
+constexpr auto destroy_hand_tracker = destroy_session_object<XrHandTrackerEXT, find_tracker, &Session::trackers>;
 
 XrResult XRAPI_CALL locate_hand_joints(XrHandTrackerEXT handle, const XrHandJointsLocateInfoEXT* info,
                                        XrHandJointLocationsEXT* locations) {

@@ -65,6 +65,9 @@ struct VulkanContext {
   bool end_submit_wait();
   // A memory type among `type_bits` with `flags`; nullopt when none.
   std::optional<std::uint32_t> memory_type(std::uint32_t type_bits, VkMemoryPropertyFlags flags) const;
+  // Allocates `needs.size` bytes of memory type `type` into `out`; false (after
+  // a message on stderr) when vkAllocateMemory fails.
+  bool allocate(const VkMemoryRequirements& needs, std::uint32_t type, VkDeviceMemory& out) const;
 };
 
 // Creates the pool, command buffer and fence; nullptr (after a message) on failure.
@@ -183,6 +186,27 @@ HandTracker* find_tracker(XrHandTrackerEXT handle);
 Swapchain* find_swapchain(XrSwapchain handle);
 ActionSet* find_action_set(XrActionSet handle);
 Action* find_action(XrAction handle);
+
+// Handles out: `owner` keeps `object` (keyed by its address) and the app gets
+// that address as the handle, which the find_* above check.
+template <typename Handle, typename T>
+void hand_out(std::map<T*, std::unique_ptr<T>>& owner, std::unique_ptr<T> object, Handle* out) {
+  T* raw = object.get();
+  owner.emplace(raw, std::move(object));
+  *out = reinterpret_cast<Handle>(raw);
+}
+
+// xrDestroy* of what the session owns (spaces, hand trackers, swapchains):
+// XR_ERROR_HANDLE_INVALID unless `find` knows the handle, else the session's
+// `owned` map drops (and so destroys) the object.
+template <typename Handle, auto find, auto owned>
+XrResult XRAPI_CALL destroy_session_object(Handle handle) {
+  std::lock_guard<std::mutex> lock(runtime_mutex());
+  auto* object = find(handle);
+  if (object == nullptr) return XR_ERROR_HANDLE_INVALID;
+  (current_instance()->session.get()->*owned).erase(object);
+  return XR_SUCCESS;
+}
 
 // Capture-space pose of a space at XrTime t (nullopt: not locatable then).
 std::optional<Pose> locate_in_capture(const Instance& instance, const Space& space, XrTime t);

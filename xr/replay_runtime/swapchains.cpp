@@ -63,14 +63,7 @@ bool create_image(const VulkanContext& vulkan, const VkImageCreateInfo& info, Sw
   vkGetImageMemoryRequirements(vulkan.device, out.image, &needs);
   const auto type = vulkan.memory_type(needs.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
   if (!type) return false;
-  VkMemoryAllocateInfo alloc{};
-  alloc.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
-  alloc.allocationSize = needs.size;
-  alloc.memoryTypeIndex = *type;
-  if (const VkResult r = vkAllocateMemory(vulkan.device, &alloc, nullptr, &out.memory); r != VK_SUCCESS) {
-    vulkan_failed("vkAllocateMemory", r);
-    return false;
-  }
+  if (!vulkan.allocate(needs, *type, out.memory)) return false;
   if (const VkResult r = vkBindImageMemory(vulkan.device, out.image, out.memory, 0); r != VK_SUCCESS) {
     vulkan_failed("vkBindImageMemory", r);
     return false;
@@ -158,19 +151,11 @@ XrResult XRAPI_CALL create_swapchain(XrSession handle, const XrSwapchainCreateIn
     if (!create_image(vulkan, image, slot)) return XR_ERROR_RUNTIME_FAILURE;  // the destructor frees what was made
   }
   if (!initial_transition(vulkan, *swapchain)) return XR_ERROR_RUNTIME_FAILURE;
-  Swapchain* raw = swapchain.get();
-  session->swapchains.emplace(raw, std::move(swapchain));
-  *out = reinterpret_cast<XrSwapchain>(raw);
+  hand_out(session->swapchains, std::move(swapchain), out);
   return XR_SUCCESS;
 }
 
-XrResult XRAPI_CALL destroy_swapchain(XrSwapchain handle) {
-  Lock lock(runtime_mutex());
-  Swapchain* swapchain = find_swapchain(handle);
-  if (swapchain == nullptr) return XR_ERROR_HANDLE_INVALID;
-  current_instance()->session->swapchains.erase(swapchain);
-  return XR_SUCCESS;
-}
+constexpr auto destroy_swapchain = destroy_session_object<XrSwapchain, find_swapchain, &Session::swapchains>;
 
 XrResult XRAPI_CALL enumerate_swapchain_images(XrSwapchain handle, uint32_t capacity, uint32_t* count,
                                                XrSwapchainImageBaseHeader* images) {

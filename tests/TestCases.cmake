@@ -19,13 +19,16 @@ function(handloco_test_output var test_name)
 endfunction()
 
 # handloco_cli_case(test_name EXIT code [STDOUT regex] [STDERR regex] [FILES f...]
-#                   [ENVIRONMENT VAR=value...] [FIXTURES fixture...] ARGS args...)
-# Runs the handloco command with ARGS; `<out>` in ARGS and FILES stands for the
+#                   [ENVIRONMENT VAR=value...] [FIXTURES fixture...] [PROGRAM path] ARGS args...)
+# Runs the handloco command (or PROGRAM) with ARGS; `<out>` in ARGS and FILES stands for the
 # test's own output folder, which ExpectRun.cmake empties before the run (a
 # stale file cannot pass for this run's output). FIXTURES: the fixtures the
 # test requires (whose outputs it reads).
 function(handloco_cli_case test_name)
-  cmake_parse_arguments(C "" "EXIT;STDOUT;STDERR" "FILES;ARGS;ENVIRONMENT;FIXTURES" ${ARGN})
+  cmake_parse_arguments(C "" "EXIT;STDOUT;STDERR;PROGRAM" "FILES;ARGS;ENVIRONMENT;FIXTURES" ${ARGN})
+  if(NOT C_PROGRAM)
+    set(C_PROGRAM $<TARGET_FILE:handloco>)
+  endif()
   handloco_test_output(dir ${test_name})
   list(TRANSFORM C_ARGS REPLACE "<out>" "${dir}")
   list(TRANSFORM C_FILES REPLACE "<out>" "${dir}")
@@ -33,7 +36,7 @@ function(handloco_cli_case test_name)
   string(REPLACE ";" "|" joined_args "${C_ARGS}")
   string(REPLACE ";" "|" joined_files "${C_FILES}")
   add_test(NAME ${test_name} COMMAND ${CMAKE_COMMAND}
-    -DPROGRAM=$<TARGET_FILE:handloco> -DOUT_DIR=${dir} "-DARGS=${joined_args}" -DEXPECT_EXIT=${C_EXIT}
+    -DPROGRAM=${C_PROGRAM} -DOUT_DIR=${dir} "-DARGS=${joined_args}" -DEXPECT_EXIT=${C_EXIT}
     "-DEXPECT_STDOUT=${C_STDOUT}" "-DEXPECT_STDERR=${C_STDERR}" "-DEXPECT_FILES=${joined_files}"
     -P ${HANDLOCO_EXPECT_RUN})
   if(C_ENVIRONMENT)

@@ -40,7 +40,7 @@ TEST(ImportFormats, NamesRoundTrip) {
 }
 
 TEST(ImportFormats, OptionsAFormatDoesNotTakeAreRefused) {
-  const auto dir = test::scratch_dir();
+  const auto dir = test::output_dir();
   ImportOptions hand;
   hand.hand = Hand::Left;
   EXPECT_THROW(open_import_source(ImportFormat::HandPose, dir, hand), std::invalid_argument);
@@ -82,7 +82,7 @@ TEST(TextLineReader, CellsAndNumbers) {
 }
 
 TEST(ImportCapture, WritesAValidCaptureAndCounts) {
-  const auto dir = test::scratch_dir();
+  const auto dir = test::output_dir();
   const auto in = test::write_text(dir / "k.csv", kazuhito_row(1) + "\n" + kazuhito_row(1) + "\n" + kazuhito_row(0) + "\n");
   auto source = open_import_source(ImportFormat::MediaPipe2d, in, {});
   const ImportSummary summary = import_capture(*source, dir / "out.capture.csv", in.string());
@@ -102,7 +102,7 @@ TEST(ImportCapture, WritesAValidCaptureAndCounts) {
 }
 
 TEST(ImportCapture, BadRowLeavesNoOutputAndNoPartial) {
-  const auto dir = test::scratch_dir();
+  const auto dir = test::output_dir();
   const auto out = dir / "out.capture.csv";
   test::write_text(out, "previous contents\n");
   const auto in = test::write_text(dir / "k.csv", kazuhito_row(1) + "\n" + kazuhito_row(2) + "\n9,1,2\n");
@@ -116,7 +116,7 @@ TEST(ImportCapture, BadRowLeavesNoOutputAndNoPartial) {
 }
 
 TEST(ImportCapture, NoRowsIsAnError) {
-  const auto dir = test::scratch_dir();
+  const auto dir = test::output_dir();
   const auto in = test::write_text(dir / "k.csv", "");
   auto source = open_import_source(ImportFormat::MediaPipe2d, in, {});
   EXPECT_THAT(test::input_error_of([&] { import_capture(*source, dir / "out.capture.csv", in.string()); }),
@@ -128,7 +128,7 @@ TEST(ImportCapture, NoRowsIsAnError) {
 TEST(ImportCapture, SomeoneElsesPartialIsNotTouched) {
   // A .partial left by an unfinished recording: the writer refuses to start,
   // and the importer must not delete that recording's rows.
-  const auto dir = test::scratch_dir();
+  const auto dir = test::output_dir();
   const auto out = dir / "out.capture.csv";
   test::write_text(CaptureWriter::partial_path_for(out), "rows of an unfinished recording\n");
   const auto in = test::write_text(dir / "k.csv", kazuhito_row(1) + "\n");

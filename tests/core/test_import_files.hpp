@@ -1,5 +1,5 @@
 #pragma once
-// Helpers for the importer tests: a scratch directory per test, small files
+// Helpers for the importer tests (each writes into test::output_dir()): small files
 // written from text or bytes, and an importer's rows collected.
 
 #include <gtest/gtest.h>
@@ -16,8 +16,6 @@
 
 namespace handloco::test {
 
-// The running test's own (emptied) output folder.
-inline std::filesystem::path scratch_dir() { return output_dir(); }
 
 inline std::filesystem::path write_text(const std::filesystem::path& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;

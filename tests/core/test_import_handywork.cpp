@@ -77,7 +77,7 @@ struct HandPoseFloats {
 };
 
 std::string handpose_error(const HandPoseFloats& floats) {
-  const auto path = floats.write(test::scratch_dir() / "bad.handpose");
+  const auto path = floats.write(test::output_dir() / "bad.handpose");
   return test::input_error_of([&] { read_handpose_file(path); });
 }
 
@@ -110,7 +110,7 @@ TEST(ImportHandywork, WebXrJointNamesFollowTheLayout) {
 // -------------------------------------------------------------- .handpose
 
 TEST(ImportHandpose, ReadsColumnMajorMatricesPerHand) {
-  const auto path = HandPoseFloats().write(test::scratch_dir() / "fist.handpose");
+  const auto path = HandPoseFloats().write(test::output_dir() / "fist.handpose");
   const HandPoseFile file = read_handpose_file(path);
   for (std::size_t h = 0; h < 2; ++h) {
     for (std::size_t j = 0; j < 25; ++j) {
@@ -130,7 +130,7 @@ TEST(ImportHandpose, ReadsColumnMajorMatricesPerHand) {
 }
 
 TEST(ImportHandpose, SourceGivesLeftThenRightInWristSpace) {
-  const auto dir = test::scratch_dir();
+  const auto dir = test::output_dir();
   HandPoseFloats floats;
   // Move the whole left hand: wrist somewhere else, turned; the joints follow.
   const Matrix3f turn = Eigen::AngleAxisf(0.7f, Vector3f(1, 2, 3).normalized()).toRotationMatrix();
@@ -175,7 +175,7 @@ TEST(ImportHandpose, MalformedFiles) {
   EXPECT_THAT(test::input_error_of([] { read_handpose_file("/nonexistent/x.handpose"); }),
               HasSubstr("/nonexistent/x.handpose: file does not exist"));
   {
-    const auto path = test::write_text(test::scratch_dir() / "short.handpose", std::string(100, '\0'));
+    const auto path = test::write_text(test::output_dir() / "short.handpose", std::string(100, '\0'));
     EXPECT_THAT(test::input_error_of([&] { read_handpose_file(path); }),
                 HasSubstr("short.handpose: is 100 bytes, expected 3404"));
   }
@@ -338,7 +338,7 @@ TEST(ImportHandyworkReal, CountsPerClassAfterImport) {
   // 7 poses x 2 hands: fist and point once each (2 rows each), 5 others unknown
   // (ls *.handpose: fist flat horns point relax shaka vulcan).
   HANDLOCO_REQUIRE_SHARED(kQuestPoses);
-  const auto out = test::scratch_dir() / "quest.capture.csv";
+  const auto out = test::output_dir() / "quest.capture.csv";
   auto source = open_import_source(ImportFormat::HandPose, test::shared_path(kQuestDir), {});
   const ImportSummary summary = import_capture(*source, out, kQuestDir);
   EXPECT_EQ(summary.rows, 14);

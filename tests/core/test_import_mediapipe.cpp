@@ -230,7 +230,7 @@ TEST(ImportMediaPipe, MissingFileIsAnInputError) {
 // ------------------------------------------------------------- real files
 
 std::map<std::string, std::int64_t> labels_after_import(ImportFormat format, const char* shared, const std::string& out_name) {
-  const auto out = test::scratch_dir() / out_name;
+  const auto out = test::output_dir() / out_name;
   auto source = open_import_source(format, test::shared_path(shared), {});
   const ImportSummary summary = import_capture(*source, out, shared);
   // Read back with the capture reader: the written file is valid capture CSV v1.

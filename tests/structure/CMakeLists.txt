@@ -63,11 +63,8 @@ add_test(NAME structure.tests_own_their_outputs
 # the two import cases that once shared out/import/bad.capture.csv, a case that names
 # another's folder without its fixture, and a fixture reader, which is allowed.
 function(handloco_test_case_of_checker name exit stdout)
-  handloco_test_output(dir structure.test_output_check_on_${name})
-  add_test(NAME structure.test_output_check_on_${name} COMMAND ${CMAKE_COMMAND}
-    -DPROGRAM=$<TARGET_FILE:check_test_outputs> -DOUT_DIR=${dir}
-    "-DARGS=${CMAKE_CURRENT_SOURCE_DIR}/planted/${name}.json|/planted/build" -DEXPECT_EXIT=${exit}
-    "-DEXPECT_STDOUT=${stdout}" -P ${HANDLOCO_EXPECT_RUN})
+  handloco_cli_case(structure.test_output_check_on_${name} PROGRAM $<TARGET_FILE:check_test_outputs>
+    EXIT ${exit} STDOUT "${stdout}" ARGS ${CMAKE_CURRENT_SOURCE_DIR}/planted/${name}.json /planted/build)
 endfunction()
 handloco_test_case_of_checker(shared_folder 1
   "cli\\.import_bad_label: names /planted/build/tests/cli/out/import/bad\\.capture\\.csv, outside its own folder.*cli\\.import_short_row: names /planted/build/tests/cli/out/import/bad\\.capture\\.csv.* 2 outside the rule")

@@ -11,7 +11,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -111,8 +110,6 @@ int main(int argc, char** argv) {
     const fs::path binary = fs::absolute(argv[2]).lexically_normal();
     const fs::path outputs = binary / "test-output";
     const fs::path inputs = binary / "test-inputs";
-    std::map<std::string, const TestEntry*> by_name;
-    for (const auto& t : tests) by_name[t.name] = &t;
 
     // The test a path under test-output belongs to: the longest test name that is a prefix folder.
     auto owner_of = [&](const fs::path& path) -> const TestEntry* {

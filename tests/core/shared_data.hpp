@@ -8,6 +8,9 @@
 
 namespace handloco::test {
 
+// The 14 real Quest hand poses with joint orientations (../shared/README.md), relative to ../shared.
+inline constexpr const char* kQuestPoses = "data/hands/quest_handywork/poses.capture.csv";
+
 inline std::filesystem::path shared_path(const std::string& relative) {
   return std::filesystem::path(HANDLOCO_SHARED_DIR) / relative;
 }

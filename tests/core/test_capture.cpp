@@ -30,7 +30,7 @@ using ::testing::AllOf;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-constexpr const char* kQuestCapture = "data/hands/quest_handywork/poses.capture.csv";
+using test::kQuestPoses;
 
 // ---------------------------------------------------------------- helpers
 
@@ -317,8 +317,8 @@ TEST(CaptureWriter, WritesInvalidCellsNanRadiusAndAbsentHeadEmpty) {
 // ---------------------------------------------------------------- the real Quest file
 
 TEST(CaptureQuest, ReadsRealFileWithSpotCheckedValues) {
-  HANDLOCO_REQUIRE_SHARED(kQuestCapture);
-  const auto path = test::shared_path(kQuestCapture);
+  HANDLOCO_REQUIRE_SHARED(kQuestPoses);
+  const auto path = test::shared_path(kQuestPoses);
   CaptureReader reader(path);
   ASSERT_TRUE(reader.metadata().source.has_value());
   EXPECT_THAT(*reader.metadata().source, HasSubstr("handy-work"));
@@ -363,8 +363,8 @@ TEST(CaptureQuest, ReadsRealFileWithSpotCheckedValues) {
 }
 
 TEST(CaptureQuest, RewritingTheRealFileKeepsEveryValue) {
-  HANDLOCO_REQUIRE_SHARED(kQuestCapture);
-  CaptureReader reader(test::shared_path(kQuestCapture));
+  HANDLOCO_REQUIRE_SHARED(kQuestPoses);
+  CaptureReader reader(test::shared_path(kQuestPoses));
   std::vector<CaptureRow> rows;
   CaptureRow row;
   while (reader.next(row)) rows.push_back(row);

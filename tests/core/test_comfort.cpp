@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <numbers>
@@ -32,6 +33,18 @@ Quaterniond about(double deg, const Vector3d& axis) {
 }
 Quaterniond yaw(double deg) { return about(deg, Vector3d::UnitY()); }
 Pose pose(Vector3d p, Quaterniond q = Quaterniond::Identity()) { return Pose{p, q}; }
+
+// 100 frames of translation along +X that speed up by `acceleration` (m/s²) to
+// `speed` (m/s), both within the caps; returns the target's last x.
+double cruise_along_x(ComfortLimiter& c, double speed, double acceleration) {
+  double x = 0.0, v = 0.0;
+  for (int i = 0; i < 100; ++i) {
+    v = std::min(speed, v + acceleration * kDt);
+    x += v * kDt;
+    c.update(pose({x, 0, 0}), Mode::Translation, Vector3d::Zero(), kDt);
+  }
+  return x;
+}
 
 bool bit_equal(const Pose& a, const Pose& b) {
   return std::memcmp(a.position.data(), b.position.data(), 3 * sizeof(double)) == 0 &&
@@ -93,12 +106,7 @@ TEST(ComfortCaps, SpeedAndAccelerationNeverExceedTheCaps) {
 TEST(ComfortCaps, FixedDeceleratesToRestThenIsBitExactlyStill) {
   ComfortLimiter c(caps());
   // Cruise at 1 m/s (reached within the caps), then Fixed.
-  double x = 0.0, v = 0.0;
-  for (int i = 0; i < 100; ++i) {
-    v = std::min(1.0, v + 5.0 * kDt);
-    x += v * kDt;
-    c.update(pose({x, 0, 0}), Mode::Translation, Vector3d::Zero(), kDt);
-  }
+  const double x = cruise_along_x(c, 1.0, 5.0);
   const double at_stop = c.last().view.position.x();
   const Pose target = pose({x, 0, 0});
   int moving_frames = 0;
@@ -171,12 +179,7 @@ TEST(Vignette, RampsWithTheFasterOfLinearAndAngular) {
   EXPECT_EQ(vignette_strength(v, 5.0, 500.0), 0.0);
   // In the limiter it follows the displayed speed.
   ComfortLimiter c(caps());
-  double x = 0.0, speed = 0.0;
-  for (int i = 0; i < 100; ++i) {
-    speed = std::min(0.8, speed + 4.0 * kDt);
-    x += speed * kDt;
-    c.update(pose({x, 0, 0}), Mode::Translation, Vector3d::Zero(), kDt);
-  }
+  cruise_along_x(c, 0.8, 4.0);
   EXPECT_NEAR(c.last().vignette, 0.5, 1e-9);
 }
 

@@ -101,33 +101,32 @@ TEST(Config, OutOfRangeAndWrongTypeAreErrors) {
   std::string what = error_of("{\"comfort\": {\n\"max_linear_speed_mps\": -1}}", &line);
   EXPECT_EQ(line, 2);
   EXPECT_NE(what.find("comfort.max_linear_speed_mps: must be > 0 and <= 100, got -1"), std::string::npos) << what;
-  what = error_of(R"({"gesture_filter": {"enter_probability": 1.5}})");
-  EXPECT_NE(what.find("gesture_filter.enter_probability: must be > 0 and <= 1, got 1.5"), std::string::npos) << what;
-  what = error_of(R"({"gesture_filter": {"enter_probability": 0.6, "exit_probability": 0.7}})");
-  EXPECT_NE(what.find("gesture_filter.exit_probability: must be <= enter_probability (0.6), got 0.7"),
-            std::string::npos)
-      << what;
-  what = error_of(R"({"smoothing": {"enabled": "yes"}})");
-  EXPECT_NE(what.find("smoothing.enabled: must be true or false, got \"yes\""), std::string::npos) << what;
-  what = error_of(R"({"locomotion": {"rotation_axes": "roll"}})");
-  EXPECT_NE(what.find("locomotion.rotation_axes: must be one of \"full\", \"yaw\", \"yaw_pitch\""), std::string::npos)
-      << what;
-  what = error_of(R"({"hand": "both"})");
-  EXPECT_NE(what.find("hand: must be one of \"left\", \"right\", \"either\""), std::string::npos) << what;
-  what = error_of(R"({"locomotion": {"speed_gain": {"slow_speed_mps": 0.6}}})");
-  EXPECT_NE(what.find("locomotion.speed_gain.fast_speed_mps: must be > slow_speed_mps (0.6)"), std::string::npos)
-      << what;
-  what = error_of(R"({"comfort": {"vignette": {"start_angular_speed_dps": 90}}})");
-  EXPECT_NE(what.find("comfort.vignette.full_angular_speed_dps: must be > start_angular_speed_dps"), std::string::npos)
-      << what;
-  what = error_of(R"({"timing": {"max_frame_gap_ms": 0}})");
-  EXPECT_NE(what.find("timing.max_frame_gap_ms: must be > 0"), std::string::npos) << what;
-  what = error_of(R"({"smoothing": {"position": {"beta": -2}}})");
-  EXPECT_NE(what.find("smoothing.position.beta: must be >= 0"), std::string::npos) << what;
-  what = error_of(R"({"comfort": 3})");
-  EXPECT_NE(what.find("comfort: must be an object"), std::string::npos) << what;
-  what = error_of("[1, 2]");
-  EXPECT_NE(what.find("must be an object"), std::string::npos) << what;
+  // A config text and a part of the message it must give.
+  const struct {
+    const char* text;
+    const char* error;
+  } cases[] = {
+      {R"({"gesture_filter": {"enter_probability": 1.5}})",
+       "gesture_filter.enter_probability: must be > 0 and <= 1, got 1.5"},
+      {R"({"gesture_filter": {"enter_probability": 0.6, "exit_probability": 0.7}})",
+       "gesture_filter.exit_probability: must be <= enter_probability (0.6), got 0.7"},
+      {R"({"smoothing": {"enabled": "yes"}})", "smoothing.enabled: must be true or false, got \"yes\""},
+      {R"({"locomotion": {"rotation_axes": "roll"}})",
+       "locomotion.rotation_axes: must be one of \"full\", \"yaw\", \"yaw_pitch\""},
+      {R"({"hand": "both"})", "hand: must be one of \"left\", \"right\", \"either\""},
+      {R"({"locomotion": {"speed_gain": {"slow_speed_mps": 0.6}}})",
+       "locomotion.speed_gain.fast_speed_mps: must be > slow_speed_mps (0.6)"},
+      {R"({"comfort": {"vignette": {"start_angular_speed_dps": 90}}})",
+       "comfort.vignette.full_angular_speed_dps: must be > start_angular_speed_dps"},
+      {R"({"timing": {"max_frame_gap_ms": 0}})", "timing.max_frame_gap_ms: must be > 0"},
+      {R"({"smoothing": {"position": {"beta": -2}}})", "smoothing.position.beta: must be >= 0"},
+      {R"({"comfort": 3})", "comfort: must be an object"},
+      {"[1, 2]", "must be an object"},
+  };
+  for (const auto& c : cases) {
+    what = error_of(c.text);
+    EXPECT_NE(what.find(c.error), std::string::npos) << c.text << " gave: " << what;
+  }
 }
 
 TEST(Config, FormatAndSyntax) {

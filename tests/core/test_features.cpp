@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "core/feature_vectors.hpp"
 #include "core/shared_data.hpp"
 #include "support/allocation_counter.hpp"
 
@@ -33,7 +34,8 @@ using Eigen::Quaternionf;
 using Eigen::Vector3f;
 using Features = std::array<float, 168>;
 
-constexpr const char* kQuestPoses = "data/hands/quest_handywork/poses.capture.csv";
+using test::kQuestPoses;
+using test::max_abs_diff;
 constexpr float kDeg = std::numbers::pi_v<float> / 180.0f;
 
 Quaternionf rot(float degrees, const Vector3f& axis) {
@@ -41,12 +43,6 @@ Quaternionf rot(float degrees, const Vector3f& axis) {
 }
 // OpenXR flexion: a rotation about the bone's -X.
 Quaternionf flex(float degrees) { return rot(-degrees, Vector3f::UnitX()); }
-
-float max_abs_diff(const Features& a, const Features& b) {
-  float m = 0.0f;
-  for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, std::abs(a[i] - b[i]));
-  return m;
-}
 
 // --------------------------------------------------------- capture reading
 

@@ -16,6 +16,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/shared_data.hpp"
@@ -34,7 +35,7 @@ using Eigen::Quaternionf;
 using Eigen::Vector3f;
 
 constexpr const char* kQuestDir = "data/hands/quest_handywork";
-constexpr const char* kQuestPoses = "data/hands/quest_handywork/poses.capture.csv";
+using test::kQuestPoses;
 constexpr const char* kQuestJoints = "data/hands/quest_handywork/handywork_poses_joints.csv";
 
 // ----------------------------------------------------- .handpose fixtures
@@ -266,25 +267,21 @@ TEST(ImportWebXrCsv, MalformedInput) {
     b.replace(line_start(3), 0, "flat,right,3,4,thumb-phalanx-distal,0,0,0,0,0,0,1,9\n");
     EXPECT_THAT(webxr_error(good + b), HasSubstr("joints.csv:30: row has 13 fields, expected 12"));
   }
-  {
+  // One text replaced in the second block, and the error it must give.
+  const struct {
+    const char* from;
+    const char* to;
+    const char* error;
+  } replaced[] = {
+      {",5,6,", ",6,7,", "joints.csv:32: field 3 (webxr_joint_index): `6`, expected 5"},
+      {"index-finger-tip", "index-finger-end", "joints.csv:36: field 5 (joint): `index-finger-end`"},
+      {"0.6,0,0,0.8", "0.6,0,0,0.9", "joints.csv:28: fields 9..12 (qx..qw): quaternion is not unit length"},
+      {",-0.002,", ",-0.0o2,", "joints.csv:28: field 7 (py_m): `-0.0o2` is not a finite number"},
+  };
+  for (const auto& r : replaced) {
     std::string b = block;
-    b.replace(b.find(",5,6,"), 5, ",6,7,");
-    EXPECT_THAT(webxr_error(good + b), HasSubstr("joints.csv:32: field 3 (webxr_joint_index): `6`, expected 5"));
-  }
-  {
-    std::string b = block;
-    b.replace(b.find("index-finger-tip"), 16, "index-finger-end");
-    EXPECT_THAT(webxr_error(good + b), HasSubstr("joints.csv:36: field 5 (joint): `index-finger-end`"));
-  }
-  {
-    std::string b = block;
-    b.replace(b.find("0.6,0,0,0.8"), 11, "0.6,0,0,0.9");
-    EXPECT_THAT(webxr_error(good + b), HasSubstr("joints.csv:28: fields 9..12 (qx..qw): quaternion is not unit length"));
-  }
-  {
-    std::string b = block;
-    b.replace(b.find(",-0.002,"), 8, ",-0.0o2,");
-    EXPECT_THAT(webxr_error(good + b), HasSubstr("joints.csv:28: field 7 (py_m): `-0.0o2` is not a finite number"));
+    b.replace(b.find(r.from), std::string_view(r.from).size(), r.to);
+    EXPECT_THAT(webxr_error(good + b), HasSubstr(r.error)) << r.from << " -> " << r.to;
   }
   EXPECT_THAT(webxr_error(good + webxr_block("flat", "middle")), HasSubstr("joints.csv:27: field 2 (hand): `middle`"));
   {

@@ -26,7 +26,7 @@ namespace {
 using Eigen::Quaternionf;
 using Eigen::Vector3f;
 
-constexpr const char* kQuestPoses = "data/hands/quest_handywork/poses.capture.csv";
+using test::kQuestPoses;
 constexpr const char* kQuestWebXr = "data/hands/quest_handywork/handywork_poses_joints.csv";
 
 std::vector<std::string> split(const std::string& line) {

@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -44,6 +45,13 @@ Mlp hand_network() {
   return Mlp({layer(w1, b1, Activation::ReLU), layer(w2, b2, Activation::Softmax)});
 }
 
+// The hand-worked network's softmax output for `x`, against values worked out by hand.
+void expect_hand_network_output(const std::array<float, 2>& x, const std::array<float, 3>& expected) {
+  std::array<float, 3> y{};
+  hand_network().forward(x.data(), y.data());
+  for (std::size_t i = 0; i < y.size(); ++i) EXPECT_NEAR(y[i], expected[i], 1e-6f) << "output " << i;
+}
+
 TEST(Mlp, HandWorkedReluSoftmax) {
   // x = (1, 2)
   // hidden pre-activation: (1*1 + -1*2 + 0, 0.5*1 + 2*2 - 1) = (-1, 3.5)
@@ -51,13 +59,7 @@ TEST(Mlp, HandWorkedReluSoftmax) {
   // logits: (1*0 + 0*3.5 + 0, 0*0 + 0.5*3.5 + 0.25, -1*0 + 1*3.5 + 0) = (0, 2, 3.5)
   // softmax, max 3.5 subtracted: exp(-3.5, -1.5, 0) = (0.0301973834, 0.2231301601, 1)
   //   sum = 1.2533275436 -> (0.0240937683, 0.1780302055, 0.7978760262)
-  const Mlp mlp = hand_network();
-  const float x[2] = {1.0f, 2.0f};
-  float y[3] = {};
-  mlp.forward(x, y);
-  EXPECT_NEAR(y[0], 0.0240937683f, 1e-6f);
-  EXPECT_NEAR(y[1], 0.1780302055f, 1e-6f);
-  EXPECT_NEAR(y[2], 0.7978760262f, 1e-6f);
+  expect_hand_network_output({1.0f, 2.0f}, {0.0240937683f, 0.1780302055f, 0.7978760262f});
 }
 
 TEST(Mlp, HandWorkedSecondInput) {
@@ -66,13 +68,7 @@ TEST(Mlp, HandWorkedSecondInput) {
   // logits: (3, 0.25 + 0.25, -3 + 0.5) = (3, 0.5, -2.5)
   // exp(logits - 3) = (1, exp(-2.5), exp(-5.5)) = (1, 0.0820849986, 0.0040867714)
   //   sum = 1.0861717701 -> (0.9206646937, 0.0755727601, 0.0037625462)
-  const Mlp mlp = hand_network();
-  const float x[2] = {3.0f, 0.0f};
-  float y[3] = {};
-  mlp.forward(x, y);
-  EXPECT_NEAR(y[0], 0.9206646937f, 1e-6f);
-  EXPECT_NEAR(y[1], 0.0755727601f, 1e-6f);
-  EXPECT_NEAR(y[2], 0.0037625462f, 1e-6f);
+  expect_hand_network_output({3.0f, 0.0f}, {0.9206646937f, 0.0755727601f, 0.0037625462f});
 }
 
 TEST(Mlp, LinearKeepsNegativesReluDropsThem) {

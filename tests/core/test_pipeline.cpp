@@ -244,8 +244,8 @@ TEST(Replay, NoFramesOfTheChosenHandIsAnError) {
 }
 
 TEST(Replay, RealQuestPosesThroughTheHandBuiltModel) {
-  HANDLOCO_REQUIRE_SHARED("data/hands/quest_handywork/poses.capture.csv");
-  CaptureReader reader(test::shared_path("data/hands/quest_handywork/poses.capture.csv"));
+  HANDLOCO_REQUIRE_SHARED(test::kQuestPoses);
+  CaptureReader reader(test::shared_path(test::kQuestPoses));
   Pipeline pipeline(test::hand_built_model(), "hand-built");
   CaptureRow row;
   int fists = 0, points = 0;

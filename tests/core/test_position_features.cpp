@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "core/feature_vectors.hpp"
 #include "core/shared_data.hpp"
 #include "core/test_hands.hpp"
 #include "handloco/io/capture_reader.hpp"
@@ -32,16 +33,11 @@ using Eigen::Quaternionf;
 using Eigen::Vector3f;
 using Features = std::array<float, 63>;
 
-constexpr const char* kQuestPoses = "data/hands/quest_handywork/poses.capture.csv";
+using test::kQuestPoses;
+using test::max_abs_diff;
 // Rigid motions of up to 2 m and rotations leave about 1e-6 m of float error
 // in every joint; over a 9 cm hand that is ~1e-5 in hand units.
 constexpr float kTolerance = 3e-5f;
-
-float max_abs_diff(const Features& a, const Features& b) {
-  float m = 0.0f;
-  for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, std::abs(a[i] - b[i]));
-  return m;
-}
 
 Features extract_ok(const HandFrame& frame) {
   static const FeatureExtractor fx("position");

@@ -32,7 +32,7 @@ using Eigen::Matrix3f;
 using Eigen::Quaternionf;
 using Eigen::Vector3f;
 
-constexpr const char* kQuestPoses = "data/hands/quest_handywork/poses.capture.csv";
+using test::kQuestPoses;
 constexpr const char* kQuestNamed = "data/hands/quest_handywork/handywork_poses_joints.csv";
 constexpr float kDeg = 3.14159265358979f / 180.0f;
 

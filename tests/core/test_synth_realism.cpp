@@ -23,7 +23,7 @@
 namespace handloco::synth {
 namespace {
 
-constexpr const char* kQuestPoses = "data/hands/quest_handywork/poses.capture.csv";
+using test::kQuestPoses;
 constexpr const char* kQuestNamed = "data/hands/quest_handywork/handywork_poses_joints.csv";
 
 // (pose name, hand) -> the real frame. The capture's rows carry only class

@@ -93,19 +93,24 @@ TEST(Dataset, SkipsExcludedUnlabelledAndUnusableRowsAndCountsThem) {
       << text;
 }
 
+// The error that loading `file` as a paper168 data set must give; it names the file.
+InputError paper168_dataset_error(const std::filesystem::path& file) {
+  try {
+    load_labelled_dataset(std::vector<std::filesystem::path>{file}, "paper168", default_gesture_classes());
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), file.string());
+    return e;
+  }
+  ADD_FAILURE() << "no error for " << file;
+  return InputError(file.string(), 0, "no error");
+}
+
 TEST(Dataset, AnUnknownLabelNamesFileAndLine) {
   std::vector<CaptureRow> rows = test::noisy_stick_rows(2, 2);
   rows[3].label = "wave";
-  const auto file = write_rows(temp_dir("label") / "b.capture.csv", rows);
-  const std::vector<std::filesystem::path> files{file};
-  try {
-    load_labelled_dataset(files, "paper168", default_gesture_classes());
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), file.string());
-    EXPECT_GT(e.line(), 0);
-    EXPECT_NE(std::string(e.what()).find("'wave'"), std::string::npos) << e.what();
-  }
+  const InputError e = paper168_dataset_error(write_rows(temp_dir("label") / "b.capture.csv", rows));
+  EXPECT_GT(e.line(), 0);
+  EXPECT_NE(std::string(e.what()).find("'wave'"), std::string::npos) << e.what();
 }
 
 TEST(Dataset, PositionsOnlyDataCannotFeedOrientationFeatures) {
@@ -113,15 +118,8 @@ TEST(Dataset, PositionsOnlyDataCannotFeedOrientationFeatures) {
   for (CaptureRow& row : rows) {
     for (JointPose& joint : row.frame.joints) joint.flags = location_flags::kPositionValid;
   }
-  const auto file = write_rows(temp_dir("positions") / "c.capture.csv", rows);
-  const std::vector<std::filesystem::path> files{file};
-  try {
-    load_labelled_dataset(files, "paper168", default_gesture_classes());
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), file.string());
-    EXPECT_NE(std::string(e.what()).find("needs orientations"), std::string::npos) << e.what();
-  }
+  const InputError e = paper168_dataset_error(write_rows(temp_dir("positions") / "c.capture.csv", rows));
+  EXPECT_NE(std::string(e.what()).find("needs orientations"), std::string::npos) << e.what();
 }
 
 TEST(Dataset, RejectsBadArguments) {

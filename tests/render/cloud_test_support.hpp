@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "handloco/io/input_error.hpp"
+#include "handloco/render/cloud_loader.hpp"
 #include "handloco/render/point_cloud.hpp"
 #include "support/test_output.hpp"
 
@@ -25,11 +26,19 @@ namespace handloco::render::test {
 
 namespace fs = std::filesystem;
 
+inline constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
 inline void write_bytes(const fs::path& path, const std::string& bytes) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   ASSERT_TRUE(out.good()) << path;
+}
+
+// `bytes` written as `name` in the test's output folder, then loaded.
+inline PointCloud load_written(const std::string& name, const std::string& bytes, CloudLoadReport* report = nullptr) {
+  const fs::path path = ::handloco::test::output_dir() / name;
+  write_bytes(path, bytes);
+  return load_point_cloud(path, {}, report);
 }
 
 // Appends values to a byte string in a chosen byte order.

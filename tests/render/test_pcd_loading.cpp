@@ -20,9 +20,9 @@ namespace {
 
 using test::Bytes;
 using test::fails_with;
+using test::kNaN;
+using test::load_written;
 using test::write_bytes;
-
-constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
 struct Header {
   std::string fields = "x y z rgb";
@@ -62,15 +62,13 @@ std::string compressed_body(const std::string& unpacked, const std::string& pack
 }
 
 TEST(PcdLoading, BinaryWithPclFloatRgb) {
-  const std::filesystem::path dir = handloco::test::output_dir();
   Bytes body;
   // The colour word's top byte is not alpha for `rgb`: PCL leaves junk there; the loader makes points opaque.
   body.put(1.0f).put(2.0f).put(3.0f).put(colour_bits(0x7f112233u));
   body.put(kNaN).put(kNaN).put(kNaN).put(colour_bits(0u));
   body.put(-1.0f).put(0.5f).put(0.25f).put(colour_bits(0x00ff8001u));
-  write_bytes(dir / "c.pcd", pcd_header({}) + body.str());
   CloudLoadReport report;
-  const PointCloud cloud = load_point_cloud(dir / "c.pcd", {}, &report);
+  const PointCloud cloud = load_written("c.pcd", pcd_header({}) + body.str(), &report);
   ASSERT_EQ(cloud.size(), 2u);
   EXPECT_EQ(cloud.vertices[0], CloudVertex(1, 2, 3, 0x11, 0x22, 0x33, 255));
   EXPECT_EQ(cloud.vertices[1], CloudVertex(-1, 0.5f, 0.25f, 0xff, 0x80, 0x01, 255));
@@ -81,7 +79,6 @@ TEST(PcdLoading, BinaryWithPclFloatRgb) {
 }
 
 TEST(PcdLoading, BinaryRgbaWithPaddingField) {
-  const std::filesystem::path dir = handloco::test::output_dir();
   Header h;
   h.fields = "x y z _ rgba";
   h.sizes = "4 4 4 1 4";
@@ -90,14 +87,12 @@ TEST(PcdLoading, BinaryRgbaWithPaddingField) {
   h.width = h.points = "1";
   Bytes body;
   body.put(4.0f).put(5.0f).put(6.0f).put(std::uint32_t{0xdeadbeef}).put(std::uint32_t{0x80112233u});
-  write_bytes(dir / "c.pcd", pcd_header(h) + body.str());
-  const PointCloud cloud = load_point_cloud(dir / "c.pcd");
+  const PointCloud cloud = load_written("c.pcd", pcd_header(h) + body.str());
   ASSERT_EQ(cloud.size(), 1u);
   EXPECT_EQ(cloud.vertices[0], CloudVertex(4, 5, 6, 0x11, 0x22, 0x33, 0x80));
 }
 
 TEST(PcdLoading, AsciiOrganisedWithNormalsAndBothRgbSpellings) {
-  const std::filesystem::path dir = handloco::test::output_dir();
   Header h;
   h.fields = "x y z rgb normal_x normal_y normal_z curvature";
   h.sizes = "4 4 4 4 4 4 4 4";
@@ -115,9 +110,8 @@ TEST(PcdLoading, AsciiOrganisedWithNormalsAndBothRgbSpellings) {
                            "nan nan nan 0 nan nan nan nan\n"
                            "-1 -2 -3 4278255360 1 0 0 0\n"
                            "nan 1 1 0 0 0 0 0\n";
-  write_bytes(dir / "a.pcd", pcd_header(h) + body);
   CloudLoadReport report;
-  const PointCloud cloud = load_point_cloud(dir / "a.pcd", {}, &report);
+  const PointCloud cloud = load_written("a.pcd", pcd_header(h) + body, &report);
   ASSERT_EQ(cloud.size(), 2u);
   EXPECT_EQ(report.encoding, "ascii");
   EXPECT_EQ(report.non_finite_dropped, 2u);
@@ -129,15 +123,12 @@ TEST(PcdLoading, AsciiOrganisedWithNormalsAndBothRgbSpellings) {
 }
 
 TEST(PcdLoading, OldHeaderWithoutCountOrHeight) {
-  const std::filesystem::path dir = handloco::test::output_dir();
-  write_bytes(dir / "old.pcd", "VERSION .5\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nPOINTS 2\nDATA ascii\n1 2 3\n4 5 6");
-  const PointCloud cloud = load_point_cloud(dir / "old.pcd");
+  const PointCloud cloud = load_written("old.pcd", "VERSION .5\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nPOINTS 2\nDATA ascii\n1 2 3\n4 5 6");
   ASSERT_EQ(cloud.size(), 2u);
   EXPECT_EQ(cloud.vertices[1], CloudVertex(4, 5, 6, 255, 255, 255, 255));
 }
 
 TEST(PcdLoading, BinaryCompressedFieldMajorBlocks) {
-  const std::filesystem::path dir = handloco::test::output_dir();
   Header h;
   h.fields = "x y z _ rgb";
   h.sizes = "4 4 4 1 4";
@@ -155,9 +146,8 @@ TEST(PcdLoading, BinaryCompressedFieldMajorBlocks) {
   std::string packed = lzf_literals(raw.substr(0, 16));
   packed += std::string("\xc0\x03", 2);
   packed += lzf_literals(raw.substr(24));
-  write_bytes(dir / "z.pcd", pcd_header(h) + compressed_body(raw, packed));
   CloudLoadReport report;
-  const PointCloud cloud = load_point_cloud(dir / "z.pcd", {}, &report);
+  const PointCloud cloud = load_written("z.pcd", pcd_header(h) + compressed_body(raw, packed), &report);
   EXPECT_EQ(report.encoding, "binary_compressed");
   ASSERT_EQ(cloud.size(), 2u);
   EXPECT_EQ(cloud.vertices[0], CloudVertex(1, 7, -1, 1, 2, 3, 255));
@@ -165,12 +155,10 @@ TEST(PcdLoading, BinaryCompressedFieldMajorBlocks) {
 }
 
 TEST(PcdLoading, EmptyCompressedCloud) {
-  const std::filesystem::path dir = handloco::test::output_dir();
   Header h;
   h.width = h.points = "0";
   h.data = "binary_compressed";
-  write_bytes(dir / "e.pcd", pcd_header(h) + compressed_body("", ""));
-  EXPECT_TRUE(load_point_cloud(dir / "e.pcd").empty());
+  EXPECT_TRUE(load_written("e.pcd", pcd_header(h) + compressed_body("", "")).empty());
 }
 
 // office1.pcd: a real Kinect frame saved by PCL, organised 640 x 480, LZF-compressed, NaN where depth is missing.

@@ -15,9 +15,9 @@ namespace {
 
 using test::Bytes;
 using test::fails_with;
+using test::kNaN;
+using test::load_written;
 using test::write_bytes;
-
-constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
 const char* kRtabmapProperties =
     "property float x\nproperty float y\nproperty float z\n"
@@ -58,10 +58,8 @@ void expect_rtab_points(const PointCloud& cloud) {
 }
 
 TEST(PlyLoading, RtabmapLayoutLittleEndianUsesTheFastPath) {
-  const std::filesystem::path dir = handloco::test::output_dir();
-  write_bytes(dir / "map.ply", rtabmap_binary(false));
   CloudLoadReport report;
-  const PointCloud cloud = load_point_cloud(dir / "map.ply", {}, &report);
+  const PointCloud cloud = load_written("map.ply", rtabmap_binary(false), &report);
   expect_rtab_points(cloud);
   EXPECT_EQ(report.format, "ply");
   EXPECT_EQ(report.encoding, "binary_little_endian");
@@ -73,27 +71,24 @@ TEST(PlyLoading, RtabmapLayoutLittleEndianUsesTheFastPath) {
 }
 
 TEST(PlyLoading, BigEndianGivesTheSameCloud) {
-  const std::filesystem::path dir = handloco::test::output_dir();
-  write_bytes(dir / "map.ply", rtabmap_binary(true));
   CloudLoadReport report;
-  expect_rtab_points(load_point_cloud(dir / "map.ply", {}, &report));
+  expect_rtab_points(load_written("map.ply", rtabmap_binary(true), &report));
   EXPECT_EQ(report.encoding, "binary_big_endian");
 }
 
 TEST(PlyLoading, AsciiGivesTheSameCloud) {
-  const std::filesystem::path dir = handloco::test::output_dir();
-  write_bytes(dir / "map.ply", std::string("ply\nformat ascii 1.0\nelement vertex 3\n") + kRtabmapProperties +
-                                   "end_header\n"
-                                   "1.5 -2.25 3 10 20 30 0 1 0 0.01\n"
-                                   "nan 0 0 1 2 3 1 0 0 0\n"
-                                   "-0.125 0.5 0.001 255 128 0 0 0 -1 0.5\n");
   CloudLoadReport report;
-  expect_rtab_points(load_point_cloud(dir / "map.ply", {}, &report));
+  expect_rtab_points(load_written("map.ply",
+                                  std::string("ply\nformat ascii 1.0\nelement vertex 3\n") + kRtabmapProperties +
+                                      "end_header\n"
+                                      "1.5 -2.25 3 10 20 30 0 1 0 0.01\n"
+                                      "nan 0 0 1 2 3 1 0 0 0\n"
+                                      "-0.125 0.5 0.001 255 128 0 0 0 -1 0.5\n",
+                                  &report));
   EXPECT_EQ(report.encoding, "ascii");
 }
 
 TEST(PlyLoading, OtherPropertiesAndElementsAreIgnored) {
-  const std::filesystem::path dir = handloco::test::output_dir();
   // PCL's writer adds a camera element; meshes have faces; scanners add per-vertex extras.
   Bytes bytes;
   bytes.text(
@@ -107,8 +102,7 @@ TEST(PlyLoading, OtherPropertiesAndElementsAreIgnored) {
   bytes.put(std::int32_t{-1}).put(1.0f).put(0.25).put(2.0f).put(3.0f).put(std::uint8_t{9}).put(std::uint8_t{8}).put(std::uint8_t{7}).put(std::uint8_t{6});
   bytes.put(std::int32_t{-2}).put(4.0f).put(0.5).put(5.0f).put(6.0f).put(std::uint8_t{1}).put(std::uint8_t{2}).put(std::uint8_t{3}).put(std::uint8_t{4});
   bytes.put(std::uint8_t{3}).put(std::int32_t{0}).put(std::int32_t{1}).put(std::int32_t{0}).put(0.0f);
-  write_bytes(dir / "extras.ply", bytes.str());
-  const PointCloud cloud = load_point_cloud(dir / "extras.ply");
+  const PointCloud cloud = load_written("extras.ply", bytes.str());
   ASSERT_EQ(cloud.size(), 2u);
   EXPECT_EQ(cloud.vertices[0], CloudVertex(1, 2, 3, 9, 8, 7, 6));
   EXPECT_EQ(cloud.vertices[1], CloudVertex(4, 5, 6, 1, 2, 3, 4));
@@ -117,19 +111,17 @@ TEST(PlyLoading, OtherPropertiesAndElementsAreIgnored) {
 }
 
 TEST(PlyLoading, AsciiSkipsElementsBeforeTheVertices) {
-  const std::filesystem::path dir = handloco::test::output_dir();
-  write_bytes(dir / "a.ply",
-              "ply\r\nformat ascii 1.0\r\nelement face 2\r\nproperty list uchar int vertex_indices\r\n"
-              "element vertex 1\r\nproperty float x\r\nproperty float y\r\nproperty float z\r\nend_header\r\n"
-              "3 0 1 2\r\n4 0 1 2 3\r\n"
-              "  7.5\t-1   2  \r\n");
-  const PointCloud cloud = load_point_cloud(dir / "a.ply");
+  const PointCloud cloud = load_written(
+      "a.ply",
+      "ply\r\nformat ascii 1.0\r\nelement face 2\r\nproperty list uchar int vertex_indices\r\n"
+      "element vertex 1\r\nproperty float x\r\nproperty float y\r\nproperty float z\r\nend_header\r\n"
+      "3 0 1 2\r\n4 0 1 2 3\r\n"
+      "  7.5\t-1   2  \r\n");
   ASSERT_EQ(cloud.size(), 1u);
   EXPECT_EQ(cloud.vertices[0], CloudVertex(7.5f, -1, 2, 255, 255, 255, 255));  // no colour: white
 }
 
 TEST(PlyLoading, GeneralTypesAreConverted) {
-  const std::filesystem::path dir = handloco::test::output_dir();
   // Double coordinates, 16-bit and float colour channels, nx/ny/nz spellings: the general loop.
   Bytes bytes;
   bytes.text(
@@ -139,9 +131,8 @@ TEST(PlyLoading, GeneralTypesAreConverted) {
       "property double nx\nproperty double ny\nproperty double nz\nend_header\n");
   bytes.put(0.1).put(1e300).put(0.3).put(std::uint16_t{65535}).put(0.5f).put(std::uint8_t{7}).put(0.0).put(0.0).put(1.0);  // y beyond float: dropped
   bytes.put(0.1).put(0.2).put(0.3).put(std::uint16_t{257}).put(2.0f).put(std::uint8_t{7}).put(0.0).put(1.0).put(0.0);
-  write_bytes(dir / "general.ply", bytes.str());
   CloudLoadReport report;
-  const PointCloud cloud = load_point_cloud(dir / "general.ply", {}, &report);
+  const PointCloud cloud = load_written("general.ply", bytes.str(), &report);
   EXPECT_FALSE(report.fast_path);
   EXPECT_EQ(report.non_finite_dropped, 1u);
   ASSERT_EQ(cloud.size(), 1u);
@@ -150,17 +141,14 @@ TEST(PlyLoading, GeneralTypesAreConverted) {
 }
 
 TEST(PlyLoading, EmptyVertexElementGivesAnEmptyCloud) {
-  const std::filesystem::path dir = handloco::test::output_dir();
-  write_bytes(dir / "empty.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty float x\nproperty float y\nproperty float z\nend_header\n");
-  EXPECT_TRUE(load_point_cloud(dir / "empty.ply").empty());
+  EXPECT_TRUE(load_written("empty.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty float x\nproperty float y\nproperty float z\nend_header\n").empty());
 }
 
 TEST(PlyLoading, AsciiNonFiniteSpellingsAreDropped) {
-  const std::filesystem::path dir = handloco::test::output_dir();
-  write_bytes(dir / "inf.ply",
-              "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nend_header\n"
-              "inf 0 0\n0 -inf 0\n0 0 1e999\n1 +2 -3\n");
-  const PointCloud cloud = load_point_cloud(dir / "inf.ply");
+  const PointCloud cloud = load_written(
+      "inf.ply",
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nend_header\n"
+      "inf 0 0\n0 -inf 0\n0 0 1e999\n1 +2 -3\n");
   ASSERT_EQ(cloud.size(), 1u);
   EXPECT_EQ(cloud.vertices[0].position(), Eigen::Vector3f(1, 2, -3));
 }

@@ -1,13 +1,19 @@
 # The handloco command as a user meets it: exit codes, messages, outputs.
 
-add_executable(make_cli_fixtures make_cli_fixtures.cpp)
-target_link_libraries(make_cli_fixtures PRIVATE handloco::core)
-target_include_directories(make_cli_fixtures PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-handloco_warnings(make_cli_fixtures)
+# cli_fixture_program(VAR PROGRAM TEST): PROGRAM.cpp (fixture_main.hpp) writes CLI inputs into
+# the output folder of the test TEST, which sets up the cli_fixtures fixture; VAR names that folder.
+function(cli_fixture_program var program test_name)
+  add_executable(${program} ${program}.cpp)
+  target_link_libraries(${program} PRIVATE handloco::core)
+  target_include_directories(${program} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  handloco_warnings(${program})
+  handloco_test_output(dir ${test_name})
+  add_test(NAME ${test_name} COMMAND ${program} ${dir})
+  set_tests_properties(${test_name} PROPERTIES FIXTURES_SETUP cli_fixtures)
+  set(${var} ${dir} PARENT_SCOPE)
+endfunction()
 
-handloco_test_output(fixtures cli.make_fixtures)
-add_test(NAME cli.make_fixtures COMMAND make_cli_fixtures ${fixtures})
-set_tests_properties(cli.make_fixtures PROPERTIES FIXTURES_SETUP cli_fixtures)
+cli_fixture_program(fixtures make_cli_fixtures cli.make_fixtures)
 
 # cli_case(name EXIT code [STDOUT regex] [STDERR regex] [FILES f...] ARGS args...): the test
 # cli.<name> (tests/TestCases.cmake); `<out>` is its own output folder.
@@ -154,13 +160,7 @@ cli_case(eval_missing_data EXIT 1 STDERR "no_such\\.capture\\.csv"
   ARGS eval --model ${fixtures}/model.json --data ${fixtures}/no_such.capture.csv)
 
 # Stable gestures and comfort (issue 4): handloco config, replay --config / --hand either / stage flags.
-add_executable(make_comfort_fixtures make_comfort_fixtures.cpp)
-target_link_libraries(make_comfort_fixtures PRIVATE handloco::core)
-target_include_directories(make_comfort_fixtures PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-handloco_warnings(make_comfort_fixtures)
-handloco_test_output(comfort cli.make_comfort_fixtures)
-add_test(NAME cli.make_comfort_fixtures COMMAND make_comfort_fixtures ${comfort})
-set_tests_properties(cli.make_comfort_fixtures PROPERTIES FIXTURES_SETUP cli_fixtures)
+cli_fixture_program(comfort make_comfort_fixtures cli.make_comfort_fixtures)
 cli_case(config_help EXIT 0 STDOUT "--print-defaults.*--check" ARGS config --help)
 cli_case(config_needs_a_flag EXIT 2 STDERR "--print-defaults or --check" ARGS config)
 cli_case(config_print_defaults EXIT 0 STDOUT "handloco-config/1.*gesture_filter.*smoothing.*locomotion.*comfort.*vignette"

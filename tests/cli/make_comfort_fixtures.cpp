@@ -15,6 +15,7 @@
 #include <fstream>
 #include <random>
 
+#include "cli/fixture_main.hpp"
 #include "core/gesture_sequences.hpp"
 #include "core/test_hands.hpp"
 #include "handloco/io/capture_writer.hpp"
@@ -94,22 +95,17 @@ std::vector<CaptureRow> two_hands() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: make_comfort_fixtures DIR\n");
-    return 2;
-  }
-  const std::filesystem::path dir = argv[1];
-  std::filesystem::create_directories(dir);
-  CaptureMetadata metadata;
-  metadata.source = "make_comfort_fixtures (stick hands)";
-  metadata.space = "stage";
-  write_capture(dir / "noisy_fist.capture.csv", metadata, noisy_fist());
-  write_capture(dir / "sequences.capture.csv", metadata, sequences());
-  write_capture(dir / "dropout.capture.csv", metadata, dropout());
-  write_capture(dir / "two_hands.capture.csv", metadata, two_hands());
-  std::ofstream(dir / "hand_built.json") << config_text(test::hand_built_config());
-  std::ofstream(dir / "slow.json") << "{\n  \"comfort\": {\"max_linear_speed_mps\": 0.5},\n  \"hand\": \"right\"\n}\n";
-  std::ofstream(dir / "bad_key.json") << "{\n  \"comfort\": {\n    \"max_speed\": 1.0\n  }\n}\n";
-  std::ofstream(dir / "out_of_range.json") << "{\n  \"gesture_filter\": {\n    \"dwell_ms\": -5\n  }\n}\n";
-  return 0;
+  return handloco::test::fixture_main(argc, argv, "make_comfort_fixtures", [](const std::filesystem::path& dir) {
+    CaptureMetadata metadata;
+    metadata.source = "make_comfort_fixtures (stick hands)";
+    metadata.space = "stage";
+    write_capture(dir / "noisy_fist.capture.csv", metadata, noisy_fist());
+    write_capture(dir / "sequences.capture.csv", metadata, sequences());
+    write_capture(dir / "dropout.capture.csv", metadata, dropout());
+    write_capture(dir / "two_hands.capture.csv", metadata, two_hands());
+    std::ofstream(dir / "hand_built.json") << config_text(test::hand_built_config());
+    std::ofstream(dir / "slow.json") << "{\n  \"comfort\": {\"max_linear_speed_mps\": 0.5},\n  \"hand\": \"right\"\n}\n";
+    std::ofstream(dir / "bad_key.json") << "{\n  \"comfort\": {\n    \"max_speed\": 1.0\n  }\n}\n";
+    std::ofstream(dir / "out_of_range.json") << "{\n  \"gesture_filter\": {\n    \"dwell_ms\": -5\n  }\n}\n";
+  });
 }

@@ -48,6 +48,14 @@ bool contains(const std::vector<std::string>& names, std::string_view name) {
   return false;
 }
 
+// Whether the runtime offers hand tracking and the aim extension now; headless always.
+void expect_offered(bool hand_tracking, bool aim) {
+  const std::vector<std::string> offered = offered_extensions();
+  EXPECT_EQ(contains(offered, XR_EXT_HAND_TRACKING_EXTENSION_NAME), hand_tracking);
+  EXPECT_EQ(contains(offered, XR_FB_HAND_TRACKING_AIM_EXTENSION_NAME), aim);
+  EXPECT_TRUE(contains(offered, XR_MND_HEADLESS_EXTENSION_NAME));
+}
+
 XrHandTrackingAimStateFB garbage_aim() {
   XrHandTrackingAimStateFB aim{};
   aim.type = XR_TYPE_HAND_TRACKING_AIM_STATE_FB;
@@ -71,13 +79,7 @@ class AimClient {
 
   XrResult create(std::vector<const char*> extensions) {
     extensions.push_back(XR_MND_HEADLESS_EXTENSION_NAME);
-    XrInstanceCreateInfo info{};
-    info.type = XR_TYPE_INSTANCE_CREATE_INFO;
-    std::strncpy(info.applicationInfo.applicationName, "test_replay_aim", XR_MAX_APPLICATION_NAME_SIZE - 1);
-    info.applicationInfo.apiVersion = XR_MAKE_VERSION(1, 0, 0);
-    info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
-    info.enabledExtensionNames = extensions.data();
-    return xrCreateInstance(&info, &instance);
+    return handloco::xr_test::create_test_instance("test_replay_aim", extensions, &instance);
   }
 
   // The session, spaces and trackers; false on failure.
@@ -177,9 +179,7 @@ void expect_same_aim(const XrHandTrackingAimStateFB& a, const XrHandTrackingAimS
 TEST(ReplayAim, ListedWithHandTrackingAndEnableable) {
   set_replay_environment();
   setenv("HANDLOCO_REPLAY_HAND_AIM", "1", 1);  // offered only on request (entry_points.cpp)
-  const std::vector<std::string> offered = offered_extensions();
-  EXPECT_TRUE(contains(offered, XR_EXT_HAND_TRACKING_EXTENSION_NAME));
-  EXPECT_TRUE(contains(offered, XR_FB_HAND_TRACKING_AIM_EXTENSION_NAME));
+  expect_offered(/*hand_tracking=*/true, /*aim=*/true);
   {
     AimClient client;
     EXPECT_EQ(client.create({XR_EXT_HAND_TRACKING_EXTENSION_NAME, XR_FB_HAND_TRACKING_AIM_EXTENSION_NAME}),
@@ -189,10 +189,7 @@ TEST(ReplayAim, ListedWithHandTrackingAndEnableable) {
   }
   // Without hand tracking, no aim either.
   setenv("HANDLOCO_REPLAY_NO_HAND_TRACKING", "1", 1);
-  const std::vector<std::string> without = offered_extensions();
-  EXPECT_FALSE(contains(without, XR_EXT_HAND_TRACKING_EXTENSION_NAME));
-  EXPECT_FALSE(contains(without, XR_FB_HAND_TRACKING_AIM_EXTENSION_NAME));
-  EXPECT_TRUE(contains(without, XR_MND_HEADLESS_EXTENSION_NAME));
+  expect_offered(/*hand_tracking=*/false, /*aim=*/false);
   AimClient client;
   EXPECT_EQ(client.create({XR_FB_HAND_TRACKING_AIM_EXTENSION_NAME}), XR_ERROR_EXTENSION_NOT_PRESENT);
 }
@@ -201,9 +198,7 @@ TEST(ReplayAim, OfferedOnlyOnRequest) {
   // Debian's 1.0.20 core validation layer rejects the struct where the spec chains it,
   // so by default the runtime does not offer the extension at all.
   set_replay_environment();
-  const std::vector<std::string> offered = offered_extensions();
-  EXPECT_TRUE(contains(offered, XR_EXT_HAND_TRACKING_EXTENSION_NAME));
-  EXPECT_FALSE(contains(offered, XR_FB_HAND_TRACKING_AIM_EXTENSION_NAME));
+  expect_offered(/*hand_tracking=*/true, /*aim=*/false);
   AimClient client;
   EXPECT_EQ(client.create({XR_EXT_HAND_TRACKING_EXTENSION_NAME, XR_FB_HAND_TRACKING_AIM_EXTENSION_NAME}),
             XR_ERROR_EXTENSION_NOT_PRESENT);

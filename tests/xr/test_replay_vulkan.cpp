@@ -28,7 +28,9 @@
 #include "test_replay_vulkan_client.hpp"
 
 namespace fs = std::filesystem;
+using handloco::xr_test::create_test_instance;
 using handloco::xr_test::set_replay_environment;
+using handloco::xr_test::wait_and_begin_frame;
 using handloco::xr_test::VulkanXrClient;
 
 namespace {
@@ -99,15 +101,8 @@ TEST(ReplayVulkan, SessionNeedsTheGraphicsRequirementsCall) {
 
 TEST(ReplayVulkan, EnableTwoFunctionsOnlyOnAnInstanceThatEnabledIt) {
   set_replay_environment();
-  XrInstanceCreateInfo info{};
-  info.type = XR_TYPE_INSTANCE_CREATE_INFO;
-  std::strncpy(info.applicationInfo.applicationName, "test", XR_MAX_APPLICATION_NAME_SIZE - 1);
-  info.applicationInfo.apiVersion = XR_MAKE_VERSION(1, 0, 0);
-  const char* headless = XR_MND_HEADLESS_EXTENSION_NAME;
-  info.enabledExtensionCount = 1;
-  info.enabledExtensionNames = &headless;
   XrInstance instance = XR_NULL_HANDLE;
-  ASSERT_EQ(xrCreateInstance(&info, &instance), XR_SUCCESS);
+  ASSERT_EQ(create_test_instance("test", {XR_MND_HEADLESS_EXTENSION_NAME}, &instance), XR_SUCCESS);
   PFN_xrVoidFunction function = nullptr;
   EXPECT_EQ(xrGetInstanceProcAddr(instance, "xrCreateVulkanDeviceKHR", &function), XR_ERROR_FUNCTION_UNSUPPORTED);
   EXPECT_EQ(function, nullptr);
@@ -200,9 +195,7 @@ TEST(ReplayVulkan, ClearedSwapchainLayersComeBackAsThePng) {
             XR_SUCCESS);
 
   XrFrameState frame{};
-  frame.type = XR_TYPE_FRAME_STATE;
-  ASSERT_EQ(xrWaitFrame(client.session, nullptr, &frame), XR_SUCCESS);
-  ASSERT_EQ(xrBeginFrame(client.session, nullptr), XR_SUCCESS);
+  ASSERT_TRUE(wait_and_begin_frame(client.session, &frame));
 
   // Call order: no wait or release before an acquire.
   XrSwapchainImageWaitInfo wait{};
@@ -300,15 +293,13 @@ TEST(ReplayVulkan, ClearedSwapchainLayersComeBackAsThePng) {
   }
 
   // A frame with no layers writes nothing; a sub-rect of the next frame is just that rect.
-  ASSERT_EQ(xrWaitFrame(client.session, nullptr, &frame), XR_SUCCESS);
-  ASSERT_EQ(xrBeginFrame(client.session, nullptr), XR_SUCCESS);
+  ASSERT_TRUE(wait_and_begin_frame(client.session, &frame));
   XrFrameEndInfo empty = end;
   empty.displayTime = frame.predictedDisplayTime;
   empty.layerCount = 0;
   empty.layers = nullptr;
   ASSERT_EQ(xrEndFrame(client.session, &empty), XR_SUCCESS);
-  ASSERT_EQ(xrWaitFrame(client.session, nullptr, &frame), XR_SUCCESS);
-  ASSERT_EQ(xrBeginFrame(client.session, nullptr), XR_SUCCESS);
+  ASSERT_TRUE(wait_and_begin_frame(client.session, &frame));
   layer_views[0].subImage.imageRect = {{4, 4}, {20, 10}};
   layer_views[1].subImage.imageRect = {{0, 0}, {30, 16}};
   end.displayTime = frame.predictedDisplayTime;
@@ -561,9 +552,7 @@ TEST(ReplayVulkan, StopAtStopsOnceAndTheSessionComesBack) {
     if (exiting) break;
     if (!running) continue;
     XrFrameState frame{};
-    frame.type = XR_TYPE_FRAME_STATE;
-    ASSERT_EQ(xrWaitFrame(client.session, nullptr, &frame), XR_SUCCESS);
-    ASSERT_EQ(xrBeginFrame(client.session, nullptr), XR_SUCCESS);
+    ASSERT_TRUE(wait_and_begin_frame(client.session, &frame));
     XrFrameEndInfo end{};
     end.type = XR_TYPE_FRAME_END_INFO;
     end.displayTime = frame.predictedDisplayTime;

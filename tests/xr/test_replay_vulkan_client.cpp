@@ -46,6 +46,23 @@ void set_replay_environment() {
   }
 }
 
+XrResult create_test_instance(const char* application, const std::vector<const char*>& extensions,
+                              XrInstance* instance) {
+  XrInstanceCreateInfo info{};
+  info.type = XR_TYPE_INSTANCE_CREATE_INFO;
+  std::strncpy(info.applicationInfo.applicationName, application, XR_MAX_APPLICATION_NAME_SIZE - 1);
+  info.applicationInfo.apiVersion = XR_MAKE_VERSION(1, 0, 0);
+  info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
+  info.enabledExtensionNames = extensions.data();
+  return xrCreateInstance(&info, instance);
+}
+
+bool wait_and_begin_frame(XrSession session, XrFrameState* frame) {
+  *frame = {};
+  frame->type = XR_TYPE_FRAME_STATE;
+  return xrWaitFrame(session, nullptr, frame) == XR_SUCCESS && xrBeginFrame(session, nullptr) == XR_SUCCESS;
+}
+
 std::vector<std::string>& VulkanXrClient::messages() {
   static std::vector<std::string> list;
   return list;
@@ -54,13 +71,7 @@ std::vector<std::string>& VulkanXrClient::messages() {
 XrResult VulkanXrClient::create_instance(bool headless) {
   std::vector<const char*> extensions = {XR_KHR_VULKAN_ENABLE2_EXTENSION_NAME};
   if (headless) extensions.push_back(XR_MND_HEADLESS_EXTENSION_NAME);
-  XrInstanceCreateInfo info{};
-  info.type = XR_TYPE_INSTANCE_CREATE_INFO;
-  std::strncpy(info.applicationInfo.applicationName, "test_replay_vulkan", XR_MAX_APPLICATION_NAME_SIZE - 1);
-  info.applicationInfo.apiVersion = XR_MAKE_VERSION(1, 0, 0);
-  info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
-  info.enabledExtensionNames = extensions.data();
-  const XrResult result = xrCreateInstance(&info, &instance);
+  const XrResult result = create_test_instance("test_replay_vulkan", extensions, &instance);
   if (XR_FAILED(result)) return result;
   XrSystemGetInfo system_info{};
   system_info.type = XR_TYPE_SYSTEM_GET_INFO;

@@ -18,6 +18,13 @@ namespace handloco::xr_test {
 // clears the runtime's optional ones; a case sets more after.
 void set_replay_environment();
 
+// xrCreateInstance for OpenXR 1.0 with `extensions`, named `application`.
+XrResult create_test_instance(const char* application, const std::vector<const char*>& extensions,
+                              XrInstance* instance);
+
+// xrWaitFrame into *frame, then xrBeginFrame, on `session`; false if either fails.
+bool wait_and_begin_frame(XrSession session, XrFrameState* frame);
+
 class VulkanXrClient {
  public:
   VulkanXrClient() = default;

@@ -23,6 +23,7 @@ add_library(handloco_core
   src/learn/label_schedule.cpp
   # io/: capture CSV v1, InputError, reading JSON files, atomic outputs, PNG images and plots (stb, private)
   src/io/capture_reader.cpp
+  src/io/text_line_reader.cpp
   src/io/capture_writer.cpp
   src/io/json_document.cpp
   src/io/atomic_file.cpp
@@ -38,7 +39,6 @@ add_library(handloco_core
   src/replay/trajectory_plot.cpp
   # import/: other hand-data formats -> capture CSV v1
   src/import/import_source.cpp
-  src/import/text_line_reader.cpp
   src/import/mediapipe_landmarks.cpp
   src/import/mediapipe2d.cpp
   src/import/mediapipe_asl.cpp
@@ -100,4 +100,7 @@ foreach(entry IN LISTS handloco_moved_headers)
   file(CONFIGURE OUTPUT ${forward_dir}/${name}.hpp CONTENT
     "#pragma once\n// Moved to <handloco/${group}/${name}.hpp>; this forward keeps the old path for one release.\n#include \"handloco/${group}/${name}.hpp\"\n")
 endforeach()
+# import/text_line_reader.hpp moved to io/ (the capture reader reads lines through it too).
+file(CONFIGURE OUTPUT ${forward_dir}/import/text_line_reader.hpp CONTENT
+  "#pragma once\n// Moved to <handloco/io/text_line_reader.hpp>; this forward keeps the old path for one release.\n#include \"handloco/io/text_line_reader.hpp\"\n")
 install(DIRECTORY ${forward_dir} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

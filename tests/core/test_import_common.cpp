@@ -16,7 +16,7 @@
 #include "handloco/io/capture_reader.hpp"
 #include "handloco/io/capture_writer.hpp"
 #include "handloco/import/import_source.hpp"
-#include "handloco/import/text_line_reader.hpp"
+#include "handloco/io/text_line_reader.hpp"
 
 namespace handloco {
 namespace {

@@ -37,11 +37,7 @@ void MediaPipe2dSource::init_metadata() {
 
 bool MediaPipe2dSource::next(CaptureRow& row) {
   if (!lines_.next()) return false;
-  const std::size_t count = split_csv_cells(lines_.line(), cells_);
-  if (count != kFields) {
-    lines_.fail("row has " + std::to_string(count) + " fields, expected " + std::to_string(kFields) +
-                " (label, x0, y0, ..., x20, y20)");
-  }
+  lines_.split_exactly(cells_, "row", "label, x0, y0, ..., x20, y20");
   const auto label = kazuhito_label_class(cells_[0]);
   if (!label) {
     lines_.fail("field 1 (label): " + quote_cell(cells_[0]) + " is not a label: 0 (Open), 1 (Close) or 2 (Pointer)");

@@ -80,11 +80,7 @@ void MediaPipeAslSource::init() {
 
 bool MediaPipeAslSource::next(CaptureRow& row) {
   if (!lines_.next()) return false;
-  const std::size_t count = split_csv_cells(lines_.line(), cells_);
-  if (count != kFields) {
-    lines_.fail("row has " + std::to_string(count) + " fields, expected " + std::to_string(kFields) +
-                " (label, file, x0, y0, z0, ..., x20, y20, z20)");
-  }
+  lines_.split_exactly(cells_, "row", "label, file, x0, y0, z0, ..., x20, y20, z20");
   const auto label = asl_letter_class(cells_[0]);
   if (!label) lines_.fail("field 1 (label): " + quote_cell(cells_[0]) + " is not a letter A-Z");
 

@@ -40,11 +40,7 @@ void WebXrCsvSource::init() {
   metadata_.labels = std::vector<std::string>{"fist", "pointing", "unknown"};
 
   if (!lines_.next()) lines_.fail("empty file: expected the header `" + header_text() + "`");
-  const std::size_t count = split_csv_cells(lines_.line(), cells_);
-  if (count != kFields) {
-    lines_.fail("header has " + std::to_string(count) + " fields, expected " + std::to_string(kFields) + " (`" +
-                header_text() + "`)");
-  }
+  lines_.split_exactly(cells_, "header", "`" + header_text() + "`");
   for (std::size_t i = 0; i < kFields; ++i) {
     if (cells_[i] != kHeader[i]) {
       lines_.fail("header field " + std::to_string(i + 1) + " is " + quote_cell(cells_[i]) + ", expected `" +
@@ -54,11 +50,7 @@ void WebXrCsvSource::init() {
 }
 
 void WebXrCsvSource::parse_joint_line(std::size_t webxr_index, JointPose& joint) {
-  const std::size_t count = split_csv_cells(lines_.line(), cells_);
-  if (count != kFields) {
-    lines_.fail("row has " + std::to_string(count) + " fields, expected " + std::to_string(kFields) + " (" +
-                header_text() + ")");
-  }
+  lines_.split_exactly(cells_, "row", header_text());
   const std::string expected_index = std::to_string(webxr_index);
   if (cells_[2] != expected_index) {
     lines_.fail("field 3 (webxr_joint_index): " + quote_cell(cells_[2]) + ", expected " + expected_index +

@@ -17,7 +17,6 @@ namespace handloco {
 namespace {
 
 constexpr double kUnitQuaternionTolerance = 1e-3;
-constexpr std::size_t kMaxQuotedCell = 60;  // keeps a garbage line from flooding the message
 
 std::string_view trim(std::string_view s) {
   const auto first = s.find_first_not_of(" \t");
@@ -26,17 +25,6 @@ std::string_view trim(std::string_view s) {
   return s.substr(first, last - first + 1);
 }
 
-// `text`, shortened when long, for quoting a cell in an error message.
-std::string quoted(std::string_view text) {
-  // Appended piecewise: GCC 12 at -O3 warns falsely (-Wrestrict) on "`" + std::string(...).
-  const bool shortened = text.size() > kMaxQuotedCell;
-  std::string out;
-  out.reserve(kMaxQuotedCell + 5);
-  out += '`';
-  out.append(shortened ? text.substr(0, kMaxQuotedCell) : text);
-  out.append(shortened ? "...`" : "`");
-  return out;
-}
 
 std::string format_number(double value) {
   std::array<char, 32> buffer{};
@@ -50,58 +38,42 @@ const std::string& column_name(std::size_t column) { return capture_columns()[co
 }  // namespace
 
 CaptureReader::CaptureReader(const std::filesystem::path& path)
-    : owned_stream_(std::make_unique<std::ifstream>(path, std::ios::binary)), display_name_(path.string()) {
+    : owned_stream_(std::make_unique<std::ifstream>(path, std::ios::binary)), lines_(*owned_stream_, path.string()) {
   if (!owned_stream_->is_open()) {
-    throw InputError(display_name_, 0,
+    throw InputError(path.string(), 0,
                      std::filesystem::exists(path) ? "cannot open capture file for reading"
                                                    : "capture file does not exist");
   }
-  in_ = owned_stream_.get();
   read_metadata_and_header();
 }
 
-CaptureReader::CaptureReader(std::istream& in, std::string display_name)
-    : in_(&in), display_name_(std::move(display_name)) {
+CaptureReader::CaptureReader(std::istream& in, std::string display_name) : lines_(in, std::move(display_name)) {
   read_metadata_and_header();
 }
 
-void CaptureReader::fail(const std::string& what) const { throw InputError(display_name_, line_number_, what); }
-
-bool CaptureReader::read_line() {
-  if (!std::getline(*in_, line_)) {
-    if (in_->bad()) fail("read error after this line");
-    return false;
-  }
-  ++line_number_;
-  // getline stops at end of file without a line end only when the line was cut short.
-  line_unterminated_ = in_->eof();
-  if (!line_.empty() && line_.back() == '\r') line_.pop_back();  // \r\n line ends
-  return true;
-}
+void CaptureReader::fail(const std::string& what) const { lines_.fail(what); }
 
 void CaptureReader::read_metadata_and_header() {
   const std::string missing_format =
       "missing `# format: " + std::string(kCaptureFormatName) + "` line (it must be the first line)";
-  if (!read_line()) fail("empty file: " + missing_format);
-
-  // A spreadsheet may save a UTF-8 byte-order mark; it is not part of the text.
-  std::string_view first(line_);
-  if (first.starts_with("\xEF\xBB\xBF")) first.remove_prefix(3);
+  // (A spreadsheet may save a UTF-8 byte-order mark; the line reader drops it.)
+  if (!lines_.next_any()) fail("empty file: " + missing_format);
+  std::string_view first = lines_.line();
   if (!first.starts_with('#')) fail(missing_format);
   first.remove_prefix(1);
   const auto colon = first.find(':');
   if (colon == std::string_view::npos || trim(first.substr(0, colon)) != "format") fail(missing_format);
   const auto version = trim(first.substr(colon + 1));
   if (version != kCaptureFormatName) {
-    fail("unknown format version " + quoted(version) + " (this reader reads " + std::string(kCaptureFormatName) +
+    fail("unknown format version " + quote_cell(version) + " (this reader reads " + std::string(kCaptureFormatName) +
          ")");
   }
   metadata_.format_version = kCaptureFormatVersion;
 
   for (;;) {
-    if (!read_line()) fail("no header row after the metadata lines");
-    if (!line_.starts_with('#')) break;
-    parse_metadata_line(std::string_view(line_).substr(1));
+    if (!lines_.next_any()) fail("no header row after the metadata lines");
+    if (!lines_.line().starts_with('#')) break;
+    parse_metadata_line(lines_.line().substr(1));
   }
   check_header();
 }
@@ -113,7 +85,7 @@ void CaptureReader::parse_metadata_line(std::string_view text) {
   const auto value = trim(text.substr(colon + 1));
 
   auto set_once = [&](std::optional<std::string>& field) {
-    if (field) fail("duplicate metadata key " + quoted(key));
+    if (field) fail("duplicate metadata key " + quote_cell(key));
     field.emplace(value);
   };
   if (key == "format") {
@@ -122,12 +94,12 @@ void CaptureReader::parse_metadata_line(std::string_view text) {
     set_once(metadata_.source);
   } else if (key == "space") {
     if (value != "local" && value != "stage" && value != "wrist") {
-      fail("unknown space " + quoted(value) + " (expected local, stage or wrist)");
+      fail("unknown space " + quote_cell(value) + " (expected local, stage or wrist)");
     }
     set_once(metadata_.space);
   } else if (key == "units") {
     // Silently reading centimetres as metres would be worse than refusing.
-    if (value != "m") fail("unknown units " + quoted(value) + " (only `m` is defined)");
+    if (value != "m") fail("unknown units " + quote_cell(value) + " (only `m` is defined)");
     set_once(metadata_.units);
   } else if (key == "labels") {
     if (metadata_.labels) fail("duplicate metadata key `labels`");
@@ -145,26 +117,14 @@ void CaptureReader::parse_metadata_line(std::string_view text) {
   }
 }
 
-std::size_t CaptureReader::split_cells() {
-  std::size_t count = 0;
-  std::string_view rest(line_);
-  for (;;) {
-    const auto comma = rest.find(',');
-    if (count < cells_.size()) cells_[count] = rest.substr(0, comma);
-    ++count;
-    if (comma == std::string_view::npos) return count;
-    rest.remove_prefix(comma + 1);
-  }
-}
-
 void CaptureReader::check_header() {
-  if (line_.empty()) fail("empty line where the header row was expected");
-  const auto count = split_cells();
+  if (lines_.line().empty()) fail("empty line where the header row was expected");
+  const auto count = split_csv_cells(lines_.line(), cells_);
   const auto& expected = capture_columns();
   const auto compared = std::min(count, expected.size());
   for (std::size_t i = 0; i < compared; ++i) {
     if (cells_[i] != expected[i]) {
-      fail("header column " + std::to_string(i + 1) + " is " + quoted(cells_[i]) + ", expected `" + expected[i] +
+      fail("header column " + std::to_string(i + 1) + " is " + quote_cell(cells_[i]) + ", expected `" + expected[i] +
            "`");
     }
   }
@@ -178,18 +138,9 @@ void CaptureReader::check_header() {
 }
 
 bool CaptureReader::next(CaptureRow& row) {
-  if (!read_line()) return false;
-  if (line_.empty()) {
-    // Empty lines are tolerated only at the very end (an editor's final newline).
-    const auto empty_line = line_number_;
-    while (read_line()) {
-      if (!line_.empty()) {
-        throw InputError(display_name_, empty_line, "empty line inside the data (only trailing empty lines are allowed)");
-      }
-    }
-    return false;
-  }
-  if (line_unterminated_) {
+  // Empty lines are tolerated only at the very end (an editor's final newline).
+  if (!lines_.next()) return false;
+  if (lines_.unterminated()) {
     if (salvage_) {
       ++dropped_rows_;
       return false;
@@ -210,9 +161,9 @@ std::int64_t parse_int64(std::string_view cell, std::size_t column, Fail&& fail)
   if (cell.empty()) fail("column " + column_name(column) + " is empty (expected an integer)");
   std::int64_t value = 0;
   const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), value);
-  if (ec == std::errc::result_out_of_range) fail("column " + column_name(column) + ": " + quoted(cell) + " is out of int64 range");
+  if (ec == std::errc::result_out_of_range) fail("column " + column_name(column) + ": " + quote_cell(cell) + " is out of int64 range");
   if (ec != std::errc() || end != cell.data() + cell.size()) {
-    fail("column " + column_name(column) + ": " + quoted(cell) + " is not an integer");
+    fail("column " + column_name(column) + ": " + quote_cell(cell) + " is not an integer");
   }
   return value;
 }
@@ -222,13 +173,13 @@ Real parse_real(std::string_view cell, std::size_t column, Fail&& fail) {
   Real value = 0;
   const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), value);
   if (ec == std::errc::result_out_of_range) {
-    fail("column " + column_name(column) + ": " + quoted(cell) + " is out of range for " +
+    fail("column " + column_name(column) + ": " + quote_cell(cell) + " is out of range for " +
          (sizeof(Real) == sizeof(float) ? "float" : "double"));
   }
   if (ec != std::errc() || end != cell.data() + cell.size()) {
-    fail("column " + column_name(column) + ": " + quoted(cell) + " is not a number");
+    fail("column " + column_name(column) + ": " + quote_cell(cell) + " is not a number");
   }
-  if (!std::isfinite(value)) fail("column " + column_name(column) + ": " + quoted(cell) + " is not finite");
+  if (!std::isfinite(value)) fail("column " + column_name(column) + ": " + quote_cell(cell) + " is not finite");
   return value;
 }
 
@@ -244,7 +195,7 @@ void check_unit_quaternion(double x, double y, double z, double w, std::size_t q
 }  // namespace
 
 void CaptureReader::parse_row(CaptureRow& row) {
-  const auto count = split_cells();
+  const auto count = split_csv_cells(lines_.line(), cells_);
   if (count != kCaptureColumnCount) {
     fail("row has " + std::to_string(count) + " columns, expected " + std::to_string(kCaptureColumnCount));
   }
@@ -253,9 +204,9 @@ void CaptureReader::parse_row(CaptureRow& row) {
 
   frame.t_ns = parse_int64(cells_[0], 0, fail_here);
   const auto hand = hand_from_name(cells_[1]);
-  if (!hand) fail("column hand: unknown hand " + quoted(cells_[1]) + " (expected left or right)");
+  if (!hand) fail("column hand: unknown hand " + quote_cell(cells_[1]) + " (expected left or right)");
   frame.hand = *hand;
-  if (cells_[2] != "0" && cells_[2] != "1") fail("column active: " + quoted(cells_[2]) + " is not 0 or 1");
+  if (cells_[2] != "0" && cells_[2] != "1") fail("column active: " + quote_cell(cells_[2]) + " is not 0 or 1");
   frame.active = cells_[2] == "1";
   row.label.assign(cells_[3]);  // reuses the label's capacity
 
@@ -266,7 +217,7 @@ void CaptureReader::parse_row(CaptureRow& row) {
          " hand (it was " + std::to_string(last_t_ns_[h]) + " at line " + std::to_string(last_t_line_[h]) + ")");
   }
   last_t_ns_[h] = frame.t_ns;
-  last_t_line_[h] = line_number_;
+  last_t_line_[h] = lines_.line_number();
 
   parse_head(row);
   for (std::size_t j = 0; j < kJointCount; ++j) {
@@ -313,7 +264,7 @@ void CaptureReader::parse_joint(std::size_t first_column, bool hand_active, Join
     if (flags_cell.empty()) fail("column " + column_name(flags_column) + " is empty (expected an integer in 0..15)");
     const auto [end, ec] = std::from_chars(flags_cell.data(), flags_cell.data() + flags_cell.size(), flags);
     if (ec != std::errc() || end != flags_cell.data() + flags_cell.size() || flags < 0 || flags > 15) {
-      fail("column " + column_name(flags_column) + ": " + quoted(flags_cell) + " is not an integer in 0..15");
+      fail("column " + column_name(flags_column) + ": " + quote_cell(flags_cell) + " is not an integer in 0..15");
     }
   }
   joint.flags = static_cast<std::uint32_t>(flags);

@@ -1,6 +1,6 @@
-// Line reading and cell parsing shared by the CSV importers.
+// Line reading and cell parsing shared by the capture reader and the CSV importers.
 
-#include "handloco/import/text_line_reader.hpp"
+#include "handloco/io/text_line_reader.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -28,27 +28,38 @@ TextLineReader::TextLineReader(std::istream& in, std::string display_name) : in_
 
 void TextLineReader::fail(const std::string& what) const { throw InputError(display_name_, line_number_, what); }
 
-bool TextLineReader::read_raw() {
+bool TextLineReader::next_any() {
   if (!std::getline(*in_, line_)) {
     if (in_->bad()) fail("read error after this line");
     return false;
   }
   ++line_number_;
+  // getline stops at end of file without a line end only when the line was cut short.
+  unterminated_ = in_->eof();
   if (!line_.empty() && line_.back() == '\r') line_.pop_back();
   if (line_number_ == 1 && line_.starts_with("\xEF\xBB\xBF")) line_.erase(0, 3);
   return true;
 }
 
 bool TextLineReader::next() {
-  if (!read_raw()) return false;
+  if (!next_any()) return false;
   if (!line_.empty()) return true;
   const std::int64_t empty_line = line_number_;
-  while (read_raw()) {
+  while (next_any()) {
     if (!line_.empty()) {
       throw InputError(display_name_, empty_line, "empty line inside the data (only trailing empty lines are allowed)");
     }
   }
   return false;
+}
+
+void TextLineReader::split_exactly(std::span<std::string_view> cells, std::string_view kind,
+                                   std::string_view layout) const {
+  const std::size_t count = split_csv_cells(line_, cells);
+  if (count != cells.size()) {
+    fail(std::string(kind) + " has " + std::to_string(count) + " fields, expected " + std::to_string(cells.size()) +
+         " (" + std::string(layout) + ")");
+  }
 }
 
 std::size_t split_csv_cells(std::string_view line, std::span<std::string_view> cells) {
@@ -70,8 +81,14 @@ std::optional<double> parse_finite_number(std::string_view cell) {
 }
 
 std::string quote_cell(std::string_view text) {
-  if (text.size() <= kMaxQuotedCell) return "`" + std::string(text) + "`";
-  return "`" + std::string(text.substr(0, kMaxQuotedCell)) + "...`";
+  // Appended piecewise: GCC 12 at -O3 warns falsely (-Wrestrict) on "`" + std::string(...).
+  const bool shortened = text.size() > kMaxQuotedCell;
+  std::string out;
+  out.reserve(kMaxQuotedCell + 5);
+  out += '`';
+  out.append(shortened ? text.substr(0, kMaxQuotedCell) : text);
+  out.append(shortened ? "...`" : "`");
+  return out;
 }
 
 }  // namespace handloco

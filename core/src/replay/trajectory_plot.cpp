@@ -9,8 +9,10 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
-#include "handloco/import/text_line_reader.hpp"
+#include "handloco/io/text_line_reader.hpp"
 #include "handloco/io/input_error.hpp"
 #include "handloco/io/plot.hpp"
 
@@ -59,6 +61,21 @@ std::vector<plot::Series> by_mode(const std::vector<TrajectorySample>& samples, 
     series.emplace_back(prefix + std::string(mode_name(mode)), std::move(xs), std::move(ys), mode_color(mode), 3);
   }
   return series;
+}
+
+// The panels' common width (pixels).
+constexpr int kWidth = 900;
+
+// A panel over time (s) at the common width.
+plot::LineChart time_chart(std::string title, std::string y_label, std::vector<plot::Series> series, int height) {
+  plot::LineChart chart;
+  chart.title = std::move(title);
+  chart.x_label = "time (s)";
+  chart.y_label = std::move(y_label);
+  chart.series = std::move(series);
+  chart.width = kWidth;
+  chart.height = height;
+  return chart;
 }
 
 }  // namespace
@@ -128,8 +145,6 @@ RgbImage render_trajectory_plot(const std::vector<TrajectorySample>& samples, co
     turn[i] = turn_degrees(start, s.view.orientation.normalized());
     mode[i] = static_cast<double>(static_cast<int>(s.mode));
   }
-  constexpr int kWidth = 900;
-
   plot::LineChart path;
   path.title = title + ": viewpoint path from above";
   path.x_label = "x (m)";
@@ -138,34 +153,18 @@ RgbImage render_trajectory_plot(const std::vector<TrajectorySample>& samples, co
   path.width = kWidth;
   path.height = 520;
 
-  plot::LineChart position;
-  position.title = "viewpoint position";
-  position.x_label = "time (s)";
-  position.y_label = "m";
   // Colours apart from the mode colours, so a mode's colour only ever means that mode.
-  position.series = {plot::Series("x", t, px, plot::kPalette[3]), plot::Series("y", t, py, plot::kPalette[2]),
-                     plot::Series("z", t, pz, plot::kPalette[4])};
-  position.width = kWidth;
-  position.height = 360;
-
-  plot::LineChart rotation;
-  rotation.title = "viewpoint turn from the start";
-  rotation.x_label = "time (s)";
-  rotation.y_label = "degrees";
-  rotation.series = by_mode(samples, t, turn, "");
+  const plot::LineChart position =
+      time_chart("viewpoint position", "m",
+                 {plot::Series("x", t, px, plot::kPalette[3]), plot::Series("y", t, py, plot::kPalette[2]),
+                  plot::Series("z", t, pz, plot::kPalette[4])},
+                 360);
+  plot::LineChart rotation = time_chart("viewpoint turn from the start", "degrees", by_mode(samples, t, turn, ""), 360);
   rotation.y_min = 0.0;
-  rotation.width = kWidth;
-  rotation.height = 360;
-
-  plot::LineChart modes;
-  modes.title = "mode: 0 fixed, 1 translation, 2 rotation";
-  modes.x_label = "time (s)";
-  modes.y_label = "mode";
-  modes.series = by_mode(samples, t, mode, "");
+  plot::LineChart modes =
+      time_chart("mode: 0 fixed, 1 translation, 2 rotation", "mode", by_mode(samples, t, mode, ""), 260);
   modes.y_min = -0.2;
   modes.y_max = 2.2;
-  modes.width = kWidth;
-  modes.height = 260;
 
   const std::array<RgbImage, 4> panels = {plot::render_line_chart(path), plot::render_line_chart(position),
                                           plot::render_line_chart(rotation), plot::render_line_chart(modes)};

@@ -28,7 +28,7 @@
 
 #include "handloco/import/import_source.hpp"
 #include "handloco/hand/layouts.hpp"
-#include "handloco/import/text_line_reader.hpp"
+#include "handloco/io/text_line_reader.hpp"
 
 namespace handloco {
 

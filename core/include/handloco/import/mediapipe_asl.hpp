@@ -35,7 +35,7 @@
 #include <string_view>
 
 #include "handloco/import/import_source.hpp"
-#include "handloco/import/text_line_reader.hpp"
+#include "handloco/io/text_line_reader.hpp"
 #include "handloco/hand/layouts.hpp"
 
 namespace handloco {

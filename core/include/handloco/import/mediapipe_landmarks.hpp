@@ -20,7 +20,7 @@
 
 #include "handloco/io/capture.hpp"
 #include "handloco/hand/hand_frame.hpp"
-#include "handloco/import/text_line_reader.hpp"
+#include "handloco/io/text_line_reader.hpp"
 #include "handloco/hand/layouts.hpp"
 
 namespace handloco {

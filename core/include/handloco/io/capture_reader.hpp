@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "handloco/io/capture.hpp"
+#include "handloco/io/text_line_reader.hpp"
 
 namespace handloco {
 
@@ -46,27 +47,21 @@ class CaptureReader {
 
   const CaptureMetadata& metadata() const { return metadata_; }
   // 1-based number of the line last read (the header right after construction).
-  std::int64_t line() const { return line_number_; }
-  const std::string& display_name() const { return display_name_; }
+  std::int64_t line() const { return lines_.line_number(); }
+  const std::string& display_name() const { return lines_.display_name(); }
 
  private:
-  bool read_line();  // into line_, without its line end; false at EOF
   void read_metadata_and_header();
   void parse_metadata_line(std::string_view text);
   void check_header();
-  std::size_t split_cells();  // into cells_; returns the number of cells found
   void parse_row(CaptureRow& row);
   void parse_joint(std::size_t first_column, bool hand_active, JointPose& joint);
   void parse_head(CaptureRow& row);
   [[noreturn]] void fail(const std::string& what) const;
 
   std::unique_ptr<std::ifstream> owned_stream_;  // set when constructed from a path
-  std::istream* in_ = nullptr;
-  std::string display_name_;
+  TextLineReader lines_;
   CaptureMetadata metadata_;
-  std::string line_;
-  std::int64_t line_number_ = 0;
-  bool line_unterminated_ = false;  // the last line read ended at end of file, not at a line end
   bool salvage_ = false;
   std::int64_t dropped_rows_ = 0;
   std::array<std::string_view, kCaptureColumnCount> cells_{};

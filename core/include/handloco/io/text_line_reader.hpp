@@ -1,7 +1,7 @@
 #pragma once
-// Line-by-line reading of the text formats the importers read (CSV): one
-// reused line buffer, so memory does not grow with the file, and every error
-// names `file:line`.
+// Line-by-line reading of the text formats handloco reads (capture CSV v1 and
+// the importers' CSVs): one reused line buffer, so memory does not grow with
+// the file, and every error names `file:line`.
 
 #include <cstdint>
 #include <filesystem>
@@ -32,7 +32,12 @@ class TextLineReader {
   // allowed only at the end of the file (an editor's final newline): one
   // inside the data throws.
   bool next();
+  // Advances to the next line, empty or not (same line-end and BOM handling); false at the end.
+  bool next_any();
   std::string_view line() const { return line_; }
+  // True when the current line ended at the end of the file, not at a line end:
+  // a writer that ends every line was cut short there.
+  bool unterminated() const { return unterminated_; }
   // 1-based number of the current line.
   std::int64_t line_number() const { return line_number_; }
   const std::string& display_name() const { return display_name_; }
@@ -40,14 +45,19 @@ class TextLineReader {
   // InputError at the current line.
   [[noreturn]] void fail(const std::string& what) const;
 
+  // Splits the current line at commas into exactly cells.size() cells (see
+  // split_csv_cells); another count fails with "<kind> has N fields, expected
+  // K (<layout>)", kind being e.g. "row" or "header".
+  void split_exactly(std::span<std::string_view> cells, std::string_view kind, std::string_view layout) const;
+
  private:
-  bool read_raw();
 
   std::unique_ptr<std::ifstream> owned_;
   std::istream* in_ = nullptr;
   std::string display_name_;
   std::string line_;
   std::int64_t line_number_ = 0;
+  bool unterminated_ = false;
 };
 
 // Splits `line` at commas into `cells` (no quoting: none of the formats uses

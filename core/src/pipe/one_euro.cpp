@@ -32,38 +32,6 @@ Eigen::Quaterniond quaternion_exp(const Eigen::Vector3d& r) {
   return q.normalized();
 }
 
-const Eigen::Vector3d& OneEuroVector3::filter(const Eigen::Vector3d& x, double dt_s) {
-  if (!primed_) {
-    x_hat_ = x;
-    dx_hat_.setZero();
-    primed_ = true;
-    return x_hat_;
-  }
-  if (!(dt_s > 0.0)) return x_hat_;  // repeated or backwards time: nothing new to learn
-  const Eigen::Vector3d dx = (x - x_hat_) / dt_s;
-  dx_hat_ += one_euro_alpha(params_.derivative_cutoff_hz, dt_s) * (dx - dx_hat_);
-  const double cutoff = params_.min_cutoff_hz + params_.beta * dx_hat_.norm();
-  x_hat_ += one_euro_alpha(cutoff, dt_s) * (x - x_hat_);
-  return x_hat_;
-}
-
-const Eigen::Quaterniond& OneEuroQuaternion::filter(const Eigen::Quaterniond& q, double dt_s) {
-  if (!primed_) {
-    q_hat_ = q;
-    omega_hat_.setZero();
-    primed_ = true;
-    return q_hat_;
-  }
-  if (!(dt_s > 0.0)) return q_hat_;
-  // The rotation still to go, in the previous output's body frame.
-  const Eigen::Vector3d e = quaternion_log(q_hat_.conjugate() * q);
-  const Eigen::Vector3d omega = e / dt_s;
-  omega_hat_ += one_euro_alpha(params_.derivative_cutoff_hz, dt_s) * (omega - omega_hat_);
-  const double cutoff = params_.min_cutoff_hz + params_.beta * omega_hat_.norm();
-  q_hat_ = (q_hat_ * quaternion_exp(one_euro_alpha(cutoff, dt_s) * e)).normalized();
-  return q_hat_;
-}
-
 PoseSmoother::PoseSmoother(PoseSmoothingParams params)
     : params_(params), position_(params.position), orientation_(params.orientation) {}
 

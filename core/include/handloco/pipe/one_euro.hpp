@@ -26,6 +26,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <type_traits>
 
 #include "handloco/hand/hand_frame.hpp"
 
@@ -40,39 +41,69 @@ struct OneEuroParams {
 // alpha for cutoff `cutoff_hz` and sample interval `dt_s` (both > 0).
 double one_euro_alpha(double cutoff_hz, double dt_s);
 
-class OneEuroVector3 {
+// The log and exp maps between unit quaternions and rotation vectors
+// (axis * angle, radians), for the shortest arc (|angle| <= pi).
+Eigen::Vector3d quaternion_log(const Eigen::Quaterniond& q);
+Eigen::Quaterniond quaternion_exp(const Eigen::Vector3d& rotation_vector);
+
+// What the filter needs of a value type: the 3-vector from one value to
+// another (its norm per second is the speed), and a value moved by part of it.
+namespace one_euro_detail {
+inline Eigen::Vector3d difference(const Eigen::Vector3d& from, const Eigen::Vector3d& to) { return to - from; }
+inline Eigen::Vector3d advanced(const Eigen::Vector3d& from, const Eigen::Vector3d& step) { return from + step; }
+// The rotation still to go, in `from`'s body frame; the step is a slerp along it.
+inline Eigen::Vector3d difference(const Eigen::Quaterniond& from, const Eigen::Quaterniond& to) {
+  return quaternion_log(from.conjugate() * to);
+}
+inline Eigen::Quaterniond advanced(const Eigen::Quaterniond& from, const Eigen::Vector3d& step) {
+  return (from * quaternion_exp(step)).normalized();
+}
+}  // namespace one_euro_detail
+
+// One filter over positions (Eigen::Vector3d, speed in m/s) or unit
+// orientations (Eigen::Quaterniond, speed in rad/s): the equations above,
+// with dx = difference(x̂_prev, x) / Te and x̂ = advanced(x̂_prev, alpha dx Te).
+template <typename Value>
+class OneEuroFilter {
  public:
-  explicit OneEuroVector3(OneEuroParams params = {}) : params_(params) {}
-  // The first sample after construction or reset() is returned unchanged.
-  const Eigen::Vector3d& filter(const Eigen::Vector3d& x, double dt_s);
+  explicit OneEuroFilter(OneEuroParams params = {}) : params_(params) {}
+  // The first sample after construction or reset() is returned unchanged
+  // (an orientation must be unit).
+  const Value& filter(const Value& x, double dt_s) {
+    if (!primed_) {
+      x_hat_ = x;
+      rate_hat_.setZero();
+      primed_ = true;
+      return x_hat_;
+    }
+    if (!(dt_s > 0.0)) return x_hat_;  // repeated or backwards time: nothing new to learn
+    const Eigen::Vector3d to_go = one_euro_detail::difference(x_hat_, x);
+    rate_hat_ += one_euro_alpha(params_.derivative_cutoff_hz, dt_s) * (to_go / dt_s - rate_hat_);
+    const double cutoff = params_.min_cutoff_hz + params_.beta * rate_hat_.norm();
+    x_hat_ = one_euro_detail::advanced(x_hat_, one_euro_alpha(cutoff, dt_s) * to_go);
+    return x_hat_;
+  }
   void reset() { primed_ = false; }
   bool primed() const { return primed_; }
-  const Eigen::Vector3d& value() const { return x_hat_; }
+  const Value& value() const { return x_hat_; }
   const OneEuroParams& params() const { return params_; }
 
  private:
   OneEuroParams params_;
   bool primed_ = false;
-  Eigen::Vector3d x_hat_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d dx_hat_ = Eigen::Vector3d::Zero();
+  // Before the first sample: the zero vector or the identity rotation.
+  Value x_hat_ = [] {
+    if constexpr (std::is_same_v<Value, Eigen::Quaterniond>) {
+      return Value::Identity();
+    } else {
+      return Value(Value::Zero());
+    }
+  }();
+  Eigen::Vector3d rate_hat_ = Eigen::Vector3d::Zero();  // m/s or rad/s
 };
 
-class OneEuroQuaternion {
- public:
-  explicit OneEuroQuaternion(OneEuroParams params = {}) : params_(params) {}
-  // q must be unit. The first sample after construction or reset() is returned unchanged.
-  const Eigen::Quaterniond& filter(const Eigen::Quaterniond& q, double dt_s);
-  void reset() { primed_ = false; }
-  bool primed() const { return primed_; }
-  const Eigen::Quaterniond& value() const { return q_hat_; }
-  const OneEuroParams& params() const { return params_; }
-
- private:
-  OneEuroParams params_;
-  bool primed_ = false;
-  Eigen::Quaterniond q_hat_ = Eigen::Quaterniond::Identity();
-  Eigen::Vector3d omega_hat_ = Eigen::Vector3d::Zero();  // rad/s
-};
+using OneEuroVector3 = OneEuroFilter<Eigen::Vector3d>;
+using OneEuroQuaternion = OneEuroFilter<Eigen::Quaterniond>;
 
 struct PoseSmoothingParams {
   bool enabled = false;  // off: the raw wrist drives locomotion (the reference design)
@@ -96,10 +127,5 @@ class PoseSmoother {
   OneEuroQuaternion orientation_;
   Pose out_;
 };
-
-// The log and exp maps between unit quaternions and rotation vectors
-// (axis * angle, radians), for the shortest arc (|angle| <= pi).
-Eigen::Vector3d quaternion_log(const Eigen::Quaterniond& q);
-Eigen::Quaterniond quaternion_exp(const Eigen::Vector3d& rotation_vector);
 
 }  // namespace handloco

@@ -85,9 +85,7 @@ void add_eval_command(CLI::App& app, Action& action) {
       ->option_text("FILE... REQUIRED")
       ->required()
       ->expected(1, -1);
-  cmd->add_flag("--salvage", o->salvage,
-                "a capture whose last line was cut short (an interrupted recording): use its complete rows and "
-                "drop that line (default: an error)");
+  add_salvage_flag(cmd, o->salvage);
   cmd->add_flag("--json", o->json,
                 "print one JSON object: accuracy, per_class, macro_avg, weighted_avg, confusion (rows true, "
                 "columns predicted), classes, frames, excluded, unlabelled, unusable");

@@ -82,9 +82,8 @@ void add_replay_command(CLI::App& app, Action& action) {
                 "skip the gesture filter: the per-frame argmax decides the mode (the reference design)");
   cmd->add_flag("--no-smoothing", flags->no_smoothing, "skip the One Euro filter on the wrist");
   cmd->add_flag("--no-comfort", flags->no_comfort, "skip the speed/acceleration caps and the vignette");
-  cmd->add_flag("--salvage", options.salvage,
-                "a capture whose last line was cut short (an interrupted recording): replay its complete rows and "
-                "drop that line (default: an error); the summary counts it");
+  add_salvage_flag(cmd, options.salvage,
+                   "replay its complete rows and drop that line (default: an error); the summary counts it");
   cmd->add_flag("--plot", flags->plot,
                 "also draw DIR/trajectory.png: the viewpoint's path from above, its position and turn over time, "
                 "and the mode over time");

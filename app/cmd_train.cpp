@@ -246,9 +246,7 @@ void add_train_command(CLI::App& app, Action& action) {
       ->option_text("X (default: 1e-3)");
   cmd->add_option("--init", o->init, "fine-tune this model (same feature set and classes) instead of starting fresh")
       ->option_text("MODEL");
-  cmd->add_flag("--salvage", o->salvage,
-                "a capture whose last line was cut short (an interrupted recording): use its complete rows and "
-                "drop that line (default: an error)");
+  add_salvage_flag(cmd, o->salvage);
   cmd->add_option("--history", o->history_dir, "where history.csv and the plots go")
       ->option_text("DIR (default: the --out path with extension .history)");
   cmd->callback([&action, o] { action = [o] { return run_train(*o); }; });

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <string>
 
 namespace handloco::app {
 
@@ -13,6 +14,14 @@ inline constexpr int kExitBadInput = 1;  // a file is bad or missing: the messag
 inline constexpr int kExitUsage = 2;     // the command line is wrong
 
 using Action = std::function<int()>;
+
+// --salvage on a command that reads captures; `effect` says what it then does with them.
+inline CLI::Option* add_salvage_flag(CLI::App* cmd, bool& salvage,
+                                     const std::string& effect = "use its complete rows and drop that line "
+                                                                 "(default: an error)") {
+  return cmd->add_flag("--salvage", salvage,
+                       "a capture whose last line was cut short (an interrupted recording): " + effect);
+}
 
 // Adds the `replay` subcommand; `action` is set to run it.
 void add_replay_command(CLI::App& app, Action& action);

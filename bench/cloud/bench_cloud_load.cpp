@@ -28,7 +28,10 @@
 #include <vector>
 
 #include "handloco/render/cloud_loader.hpp"
+#include "median.hpp"
 #include "handloco/render/pcl_reference.hpp"
+
+using handloco::bench::median;
 
 namespace {
 
@@ -150,11 +153,6 @@ Sample run_child(const std::string& mode, const fs::path& path) {
     std::exit(1);
   }
   return s;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
 }
 
 }  // namespace

@@ -19,8 +19,11 @@
 #include <vector>
 
 #include "handloco/vulkan/renderer.hpp"
+#include "median.hpp"
 
 using namespace handloco;
+
+using handloco::bench::median;
 
 namespace {
 
@@ -56,11 +59,6 @@ Args parse(int argc, char** argv) {
     }
   }
   return a;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
 }
 
 }  // namespace

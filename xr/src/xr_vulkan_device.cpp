@@ -21,6 +21,17 @@ void check_vulkan_result(VkResult result, const std::string& call) {
   }
 }
 
+// A Vulkan instance or device made by the runtime: `create` is xrCreateVulkanInstanceKHR or
+// xrCreateVulkanDeviceKHR, `call` names both calls for the error.
+template <typename Handle, typename Create, typename Info>
+Handle created_by_runtime(Create create, XrInstance xr_instance, const Info& info, const std::string& call) {
+  Handle handle = VK_NULL_HANDLE;
+  VkResult vk_result = VK_SUCCESS;
+  check_result(create(xr_instance, &info, &handle, &vk_result), call.c_str(), __FILE__, __LINE__);
+  check_vulkan_result(vk_result, call);
+  return handle;
+}
+
 }  // namespace
 
 std::shared_ptr<const vulkan::DeviceHooks> runtime_device_hooks(const Instance& instance) {
@@ -53,11 +64,8 @@ std::shared_ptr<const vulkan::DeviceHooks> runtime_device_hooks(const Instance& 
     create.systemId = system;
     create.pfnGetInstanceProcAddr = &vkGetInstanceProcAddr;
     create.vulkanCreateInfo = &info;
-    VkInstance vk_instance = VK_NULL_HANDLE;
-    VkResult vk_result = VK_SUCCESS;
-    HANDLOCO_XR_CHECK(create_instance(xr_instance, &create, &vk_instance, &vk_result));
-    check_vulkan_result(vk_result, "vkCreateInstance through xrCreateVulkanInstanceKHR");
-    return vk_instance;
+    return created_by_runtime<VkInstance>(create_instance, xr_instance, create,
+                                          "vkCreateInstance through xrCreateVulkanInstanceKHR");
   };
   hooks->physical_device = [=](VkInstance vk_instance) {
     auto info = xr_struct<XrVulkanGraphicsDeviceGetInfoKHR>(XR_TYPE_VULKAN_GRAPHICS_DEVICE_GET_INFO_KHR);
@@ -73,11 +81,8 @@ std::shared_ptr<const vulkan::DeviceHooks> runtime_device_hooks(const Instance& 
     create.pfnGetInstanceProcAddr = &vkGetInstanceProcAddr;
     create.vulkanPhysicalDevice = physical;
     create.vulkanCreateInfo = &info;
-    VkDevice device = VK_NULL_HANDLE;
-    VkResult vk_result = VK_SUCCESS;
-    HANDLOCO_XR_CHECK(create_device(xr_instance, &create, &device, &vk_result));
-    check_vulkan_result(vk_result, "vkCreateDevice through xrCreateVulkanDeviceKHR");
-    return device;
+    return created_by_runtime<VkDevice>(create_device, xr_instance, create,
+                                        "vkCreateDevice through xrCreateVulkanDeviceKHR");
   };
   return hooks;
 }

@@ -166,6 +166,13 @@ void expect_same_row(const CaptureRow& expected, const CaptureRow& actual, std::
   }
 }
 
+// The capture at `path`, read back, holds exactly `rows`.
+void expect_reads_back(const std::filesystem::path& path, const std::vector<CaptureRow>& rows) {
+  const auto back = read_capture(path);
+  ASSERT_EQ(back.size(), rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) expect_same_row(rows[i], back[i], i);
+}
+
 // Random-ish rows: both hands per frame sharing t_ns, every label kind, head
 // present and absent, random flags (so invalid joints), NaN and real radii,
 // values from tiny to large so the shortest float form is exercised.
@@ -275,9 +282,7 @@ TEST(CaptureRoundTrip, ReadAllMatchesStreaming) {
   const auto path = dir / "small.capture.csv";
   const auto rows = random_rows(5);
   write_capture(path, CaptureMetadata{}, rows);
-  const auto back = read_capture(path);
-  ASSERT_EQ(back.size(), rows.size());
-  for (std::size_t i = 0; i < rows.size(); ++i) expect_same_row(rows[i], back[i], i);
+  expect_reads_back(path, rows);
 }
 
 TEST(CaptureWriter, WritesInvalidCellsNanRadiusAndAbsentHeadEmpty) {
@@ -372,9 +377,7 @@ TEST(CaptureQuest, RewritingTheRealFileKeepsEveryValue) {
   const fs::path dir = handloco::test::output_dir();
   const auto copy = dir / "copy.capture.csv";
   write_capture(copy, reader.metadata(), rows);
-  const auto back = read_capture(copy);
-  ASSERT_EQ(back.size(), rows.size());
-  for (std::size_t i = 0; i < rows.size(); ++i) expect_same_row(rows[i], back[i], i);
+  expect_reads_back(copy, rows);
 }
 
 // ---------------------------------------------------------------- accepted variants
@@ -781,9 +784,7 @@ TEST(CaptureWriter, PartialIsKeptWithItsRowsWhenNotCommitted) {
   }  // destroyed without commit()
   EXPECT_FALSE(fs::exists(path));
   ASSERT_TRUE(fs::exists(partial));
-  const auto back = read_capture(partial);
-  ASSERT_EQ(back.size(), rows.size());
-  for (std::size_t i = 0; i < rows.size(); ++i) expect_same_row(rows[i], back[i], i);
+  expect_reads_back(partial, rows);
 }
 
 TEST(CaptureWriter, RefusesToTruncateAnExistingPartial) {

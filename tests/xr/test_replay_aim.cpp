@@ -48,6 +48,14 @@ bool contains(const std::vector<std::string>& names, std::string_view name) {
   return false;
 }
 
+// The replay environment with the aim extension offered (only on request:
+// entry_points.cpp) and, if given, a system-gesture window.
+void set_aim_environment(const char* system_gesture_window = nullptr) {
+  set_replay_environment();
+  setenv("HANDLOCO_REPLAY_HAND_AIM", "1", 1);
+  if (system_gesture_window != nullptr) setenv("HANDLOCO_REPLAY_SYSTEM_GESTURE", system_gesture_window, 1);
+}
+
 // Whether the runtime offers hand tracking and the aim extension now; headless always.
 void expect_offered(bool hand_tracking, bool aim) {
   const std::vector<std::string> offered = offered_extensions();
@@ -81,6 +89,13 @@ class AimClient {
     extensions.push_back(XR_MND_HEADLESS_EXTENSION_NAME);
     return handloco::xr_test::create_test_instance("test_replay_aim", extensions, &instance);
   }
+
+  // An instance with hand tracking and aim.
+  XrResult create_with_aim() {
+    return create({XR_EXT_HAND_TRACKING_EXTENSION_NAME, XR_FB_HAND_TRACKING_AIM_EXTENSION_NAME});
+  }
+  // That instance, then set_up(); false on failure.
+  bool create_with_aim_and_set_up() { return create_with_aim() == XR_SUCCESS && set_up(); }
 
   // The session, spaces and trackers; false on failure.
   bool set_up() {
@@ -176,16 +191,20 @@ void expect_same_aim(const XrHandTrackingAimStateFB& a, const XrHandTrackingAimS
   EXPECT_EQ(a.pinchStrengthLittle, b.pinchStrengthLittle);
 }
 
+// xrCreateInstance with hand tracking and aim, HANDLOCO_REPLAY_SYSTEM_GESTURE set to `window`.
+XrResult create_with_system_gesture(const char* window) {
+  set_aim_environment(window);
+  AimClient client;
+  return client.create_with_aim();
+}
+
 TEST(ReplayAim, ListedWithHandTrackingAndEnableable) {
-  set_replay_environment();
-  setenv("HANDLOCO_REPLAY_HAND_AIM", "1", 1);  // offered only on request (entry_points.cpp)
+  set_aim_environment();
   expect_offered(/*hand_tracking=*/true, /*aim=*/true);
   {
     AimClient client;
-    EXPECT_EQ(client.create({XR_EXT_HAND_TRACKING_EXTENSION_NAME, XR_FB_HAND_TRACKING_AIM_EXTENSION_NAME}),
-              XR_SUCCESS);
     // The aim extension has no functions; hand tracking's are there.
-    EXPECT_TRUE(client.set_up());
+    EXPECT_TRUE(client.create_with_aim_and_set_up());
   }
   // Without hand tracking, no aim either.
   setenv("HANDLOCO_REPLAY_NO_HAND_TRACKING", "1", 1);
@@ -200,13 +219,11 @@ TEST(ReplayAim, OfferedOnlyOnRequest) {
   set_replay_environment();
   expect_offered(/*hand_tracking=*/true, /*aim=*/false);
   AimClient client;
-  EXPECT_EQ(client.create({XR_EXT_HAND_TRACKING_EXTENSION_NAME, XR_FB_HAND_TRACKING_AIM_EXTENSION_NAME}),
-            XR_ERROR_EXTENSION_NOT_PRESENT);
+  EXPECT_EQ(client.create_with_aim(), XR_ERROR_EXTENSION_NOT_PRESENT);
 }
 
 TEST(ReplayAim, NeedsHandTrackingEnabledToo) {
-  set_replay_environment();
-  setenv("HANDLOCO_REPLAY_HAND_AIM", "1", 1);  // offered only on request (entry_points.cpp)
+  set_aim_environment();
   AimClient client;
   // 1.0.20 has no XR_ERROR_EXTENSION_DEPENDENCY_NOT_ENABLED.
   EXPECT_EQ(client.create({XR_FB_HAND_TRACKING_AIM_EXTENSION_NAME}), XR_ERROR_VALIDATION_FAILURE);
@@ -216,31 +233,32 @@ TEST(ReplayAim, NeedsHandTrackingEnabledToo) {
 TEST(ReplayAim, BadSystemGestureFailsInstanceCreation) {
   for (const char* bad : {"4", "4-", "-4", "6-4", "4-4", "-1-2", "a-b", "4-6-7", "4 - 6", "4-6s", "nan-1", "1-inf",
                           "1-2e7"}) {
-    set_replay_environment();
-    setenv("HANDLOCO_REPLAY_HAND_AIM", "1", 1);
-    setenv("HANDLOCO_REPLAY_SYSTEM_GESTURE", bad, 1);
-    AimClient client;
-    EXPECT_EQ(client.create({XR_EXT_HAND_TRACKING_EXTENSION_NAME, XR_FB_HAND_TRACKING_AIM_EXTENSION_NAME}),
-              XR_ERROR_RUNTIME_FAILURE)
-        << bad;
+    EXPECT_EQ(create_with_system_gesture(bad), XR_ERROR_RUNTIME_FAILURE) << bad;
   }
   for (const char* good : {"4-6.5", "0-0.5", "0.25-1e3"}) {
-    set_replay_environment();
-    setenv("HANDLOCO_REPLAY_HAND_AIM", "1", 1);
-    setenv("HANDLOCO_REPLAY_SYSTEM_GESTURE", good, 1);
-    AimClient client;
-    EXPECT_EQ(client.create({XR_EXT_HAND_TRACKING_EXTENSION_NAME, XR_FB_HAND_TRACKING_AIM_EXTENSION_NAME}),
-              XR_SUCCESS)
-        << good;
+    EXPECT_EQ(create_with_system_gesture(good), XR_SUCCESS) << good;
   }
 }
 
+// The demo's right hand drops out from 15 s to 15.3 s, the left stays: at
+// 15.1 s the right's aim state is empty (status 0, identity pose), the left's
+// status is `left_status`.
+void expect_right_hand_out_at_15_1_s(AimClient& client, XrHandTrackingAimFlagsFB left_status) {
+  XrHandTrackingAimStateFB aim = garbage_aim();
+  ASSERT_EQ(client.locate(1, after_first(15.1), client.local, &aim), XR_SUCCESS);
+  ASSERT_EQ(client.locations.isActive, XR_FALSE);
+  EXPECT_EQ(aim.status, 0u);
+  expect_identity(aim.aimPose);
+  aim = garbage_aim();
+  ASSERT_EQ(client.locate(0, after_first(15.1), client.local, &aim), XR_SUCCESS);
+  ASSERT_EQ(client.locations.isActive, XR_TRUE);
+  EXPECT_EQ(aim.status, left_status);
+}
+
 TEST(ReplayAim, StatusForActiveAndInactiveHands) {
-  set_replay_environment();
-  setenv("HANDLOCO_REPLAY_HAND_AIM", "1", 1);  // offered only on request (entry_points.cpp)
+  set_aim_environment();
   AimClient client;
-  ASSERT_EQ(client.create({XR_EXT_HAND_TRACKING_EXTENSION_NAME, XR_FB_HAND_TRACKING_AIM_EXTENSION_NAME}), XR_SUCCESS);
-  ASSERT_TRUE(client.set_up());
+  ASSERT_TRUE(client.create_with_aim_and_set_up());
   for (int hand = 0; hand < 2; ++hand) {
     // Active: computed and valid, no pinch, no system gesture (no window set).
     XrHandTrackingAimStateFB aim = garbage_aim();
@@ -261,24 +279,13 @@ TEST(ReplayAim, StatusForActiveAndInactiveHands) {
     expect_identity(aim.aimPose);
     EXPECT_EQ(aim.pinchStrengthIndex, 0.0f);
   }
-  // The demo's right hand drops out from 15 s to 15.3 s; the left stays.
-  XrHandTrackingAimStateFB aim = garbage_aim();
-  ASSERT_EQ(client.locate(1, after_first(15.1), client.local, &aim), XR_SUCCESS);
-  ASSERT_EQ(client.locations.isActive, XR_FALSE);
-  EXPECT_EQ(aim.status, 0u);
-  expect_identity(aim.aimPose);
-  aim = garbage_aim();
-  ASSERT_EQ(client.locate(0, after_first(15.1), client.local, &aim), XR_SUCCESS);
-  ASSERT_EQ(client.locations.isActive, XR_TRUE);
-  EXPECT_EQ(aim.status, kActive);
+  expect_right_hand_out_at_15_1_s(client, kActive);
 }
 
 TEST(ReplayAim, AimPoseIsTheIndexTipInTheBaseSpace) {
-  set_replay_environment();
-  setenv("HANDLOCO_REPLAY_HAND_AIM", "1", 1);  // offered only on request (entry_points.cpp)
+  set_aim_environment();
   AimClient client;
-  ASSERT_EQ(client.create({XR_EXT_HAND_TRACKING_EXTENSION_NAME, XR_FB_HAND_TRACKING_AIM_EXTENSION_NAME}), XR_SUCCESS);
-  ASSERT_TRUE(client.set_up());
+  ASSERT_TRUE(client.create_with_aim_and_set_up());
   int valid_tips = 0;
   for (int hand = 0; hand < 2; ++hand) {
     for (const double s : {1.0, 5.0, 12.345, 20.0}) {
@@ -312,14 +319,10 @@ TEST(ReplayAim, AimPoseIsTheIndexTipInTheBaseSpace) {
 }
 
 TEST(ReplayAim, SystemGestureOnlyInItsWindowAndOnlyOnActiveHands) {
-  set_replay_environment();
-  setenv("HANDLOCO_REPLAY_HAND_AIM", "1", 1);  // offered only on request (entry_points.cpp)
-  setenv("HANDLOCO_REPLAY_SYSTEM_GESTURE", "4-6.5", 1);
+  set_aim_environment("4-6.5");
   {
     AimClient client;
-    ASSERT_EQ(client.create({XR_EXT_HAND_TRACKING_EXTENSION_NAME, XR_FB_HAND_TRACKING_AIM_EXTENSION_NAME}),
-              XR_SUCCESS);
-    ASSERT_TRUE(client.set_up());
+    ASSERT_TRUE(client.create_with_aim_and_set_up());
     const std::vector<std::pair<XrTime, bool>> cases = {
         {after_first(3.0), false},       {after_first(4.0) - 1, false}, {after_first(4.0), true},
         {after_first(5.0), true},        {after_first(6.5) - 1, true},  {after_first(6.5), false},
@@ -338,26 +341,16 @@ TEST(ReplayAim, SystemGestureOnlyInItsWindowAndOnlyOnActiveHands) {
   // hand's status stays 0, the active one has the gesture.
   setenv("HANDLOCO_REPLAY_SYSTEM_GESTURE", "14.9-15.5", 1);
   AimClient client;
-  ASSERT_EQ(client.create({XR_EXT_HAND_TRACKING_EXTENSION_NAME, XR_FB_HAND_TRACKING_AIM_EXTENSION_NAME}), XR_SUCCESS);
-  ASSERT_TRUE(client.set_up());
+  ASSERT_TRUE(client.create_with_aim_and_set_up());
+  expect_right_hand_out_at_15_1_s(client, kActive | XR_HAND_TRACKING_AIM_SYSTEM_GESTURE_BIT_FB);
   XrHandTrackingAimStateFB aim = garbage_aim();
-  ASSERT_EQ(client.locate(1, after_first(15.1), client.local, &aim), XR_SUCCESS);
-  ASSERT_EQ(client.locations.isActive, XR_FALSE);
-  EXPECT_EQ(aim.status, 0u);
-  expect_identity(aim.aimPose);
-  aim = garbage_aim();
-  ASSERT_EQ(client.locate(0, after_first(15.1), client.local, &aim), XR_SUCCESS);
-  EXPECT_EQ(aim.status, kActive | XR_HAND_TRACKING_AIM_SYSTEM_GESTURE_BIT_FB);
-  aim = garbage_aim();
   ASSERT_EQ(client.locate(1, after_first(15.4), client.local, &aim), XR_SUCCESS);
   ASSERT_EQ(client.locations.isActive, XR_TRUE);
   EXPECT_EQ(aim.status, kActive | XR_HAND_TRACKING_AIM_SYSTEM_GESTURE_BIT_FB);
 }
 
 TEST(ReplayAim, NotEnabledLeavesTheAimStateUntouched) {
-  set_replay_environment();
-  setenv("HANDLOCO_REPLAY_HAND_AIM", "1", 1);  // offered only on request (entry_points.cpp)
-  setenv("HANDLOCO_REPLAY_SYSTEM_GESTURE", "4-6.5", 1);
+  set_aim_environment("4-6.5");
   AimClient client;
   ASSERT_EQ(client.create({XR_EXT_HAND_TRACKING_EXTENSION_NAME}), XR_SUCCESS);
   ASSERT_TRUE(client.set_up());

@@ -25,6 +25,13 @@ namespace {
 
 using namespace handloco::xr_test;
 
+// `handloco xr` run as `name` under `env` exits 1 and says `message` on stderr.
+void expect_exit_1_saying(const std::string& name, const Env& env, const std::string& message) {
+  const RunResult r = run_xr(name, env);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+}
+
 }  // namespace
 
 TEST(XrHeadless, TrajectoryEqualsReplayAtTheCapturesRate) {
@@ -116,25 +123,19 @@ TEST(XrHeadless, MissingCaptureVariableIsAClearError) {
 }
 
 TEST(XrHeadless, UnreadableCaptureNamesTheFile) {
-  const RunResult r = run_xr("bad_capture", xr_env((work_dir() / "no_such.capture.csv").string()));
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("no_such.capture.csv"), std::string::npos) << r.err;
+  expect_exit_1_saying("bad_capture", xr_env((work_dir() / "no_such.capture.csv").string()), "no_such.capture.csv");
 }
 
 TEST(XrHeadless, BadRateIsAClearError) {
   Env env = xr_env(session_capture().string());
   env["HANDLOCO_REPLAY_RATE"] = "fast";
-  const RunResult r = run_xr("bad_rate", env);
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("HANDLOCO_REPLAY_RATE='fast'"), std::string::npos) << r.err;
+  expect_exit_1_saying("bad_rate", env, "HANDLOCO_REPLAY_RATE='fast'");
 }
 
 TEST(XrHeadless, RuntimeWithoutHandTrackingIsRefused) {
   Env env = xr_env(session_capture().string());
   env["HANDLOCO_REPLAY_NO_HAND_TRACKING"] = "1";
-  const RunResult r = run_xr("no_hands", env);
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("does not offer XR_EXT_hand_tracking"), std::string::npos) << r.err;
+  expect_exit_1_saying("no_hands", env, "does not offer XR_EXT_hand_tracking");
 }
 
 TEST(XrHeadless, NoRuntimeIsAClearError) {

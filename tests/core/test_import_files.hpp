@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,17 @@ inline std::string input_error_of(const std::function<void()>& run) {
   }
   ADD_FAILURE() << "no InputError";
   return {};
+}
+
+// The InputError message a Source (an ImportSource read from a stream) gives
+// for `text` read as the file `name`.
+template <typename Source>
+std::string import_error_of(const std::string& text, const std::string& name) {
+  return input_error_of([&] {
+    std::istringstream in(text);
+    Source source(in, name);
+    all_rows(source);
+  });
 }
 
 }  // namespace handloco::test

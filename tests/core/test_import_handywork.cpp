@@ -217,13 +217,7 @@ std::string webxr_block(const std::string& pose, const std::string& hand) {
   return text;
 }
 
-std::string webxr_error(const std::string& text) {
-  return test::input_error_of([&] {
-    std::istringstream in(text);
-    WebXrCsvSource source(in, "joints.csv");
-    test::all_rows(source);
-  });
-}
+std::string webxr_error(const std::string& text) { return test::import_error_of<WebXrCsvSource>(text, "joints.csv"); }
 
 TEST(ImportWebXrCsv, BlocksBecomeRowsAndHandsOfAPoseShareTime) {
   std::istringstream in(kWebXrHeader + "\r\n" + webxr_block("fist", "left") + webxr_block("fist", "right") +

@@ -172,21 +172,9 @@ TEST(ImportMediaPipe, AslBadAspectIsRefused) {
 
 // ------------------------------------------------------------ malformed
 
-std::string kazuhito_error(const std::string& text) {
-  return test::input_error_of([&] {
-    std::istringstream in(text);
-    MediaPipe2dSource source(in, "k.csv");
-    test::all_rows(source);
-  });
-}
+std::string kazuhito_error(const std::string& text) { return test::import_error_of<MediaPipe2dSource>(text, "k.csv"); }
 
-std::string asl_error(const std::string& text) {
-  return test::input_error_of([&] {
-    std::istringstream in(text);
-    MediaPipeAslSource source(in, "asl.csv");
-    test::all_rows(source);
-  });
-}
+std::string asl_error(const std::string& text) { return test::import_error_of<MediaPipeAslSource>(text, "asl.csv"); }
 
 TEST(ImportMediaPipe, KazuhitoMalformedRows) {
   const std::string good = kazuhito_row(0) + "\n" + kazuhito_row(1) + "\n";

@@ -65,6 +65,24 @@ double mean_row(const RgbImage& image, Rgb color) {
 
 std::filesystem::path temp_dir(const std::string& name) { return handloco::test::output_dir(name); }
 
+struct PixelBox {
+  int min_x = 1000, max_x = -1, min_y = 1000, max_y = -1;  // max_x < 0: no pixel
+};
+
+// The bounding box of the image's black pixels (what the text drew).
+PixelBox black_box(const RgbImage& image) {
+  PixelBox b;
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) {
+      if (image.at(x, y) == colors::kBlack) {
+        b.min_x = std::min(b.min_x, x), b.max_x = std::max(b.max_x, x);
+        b.min_y = std::min(b.min_y, y), b.max_y = std::max(b.max_y, y);
+      }
+    }
+  }
+  return b;
+}
+
 }  // namespace
 
 TEST(RgbImage, SetsClipsAndFills) {
@@ -114,14 +132,7 @@ TEST(Text, DrawsInsideItsBoxAndScales) {
   EXPECT_EQ(w, 2 * plot::text_width("Epoch 12", 1));
   EXPECT_GT(w, 8 * 6);
   plot::draw_text(image, 10, 20, "Epoch 12", colors::kBlack, 2);
-  int min_x = 1000, max_x = -1, min_y = 1000, max_y = -1;
-  for (int y = 0; y < image.height(); ++y) {
-    for (int x = 0; x < image.width(); ++x) {
-      if (image.at(x, y) == colors::kBlack) {
-        min_x = std::min(min_x, x), max_x = std::max(max_x, x), min_y = std::min(min_y, y), max_y = std::max(max_y, y);
-      }
-    }
-  }
+  const auto [min_x, max_x, min_y, max_y] = black_box(image);
   ASSERT_GE(max_x, 0) << "nothing drawn";
   EXPECT_GE(min_x, 10);
   EXPECT_LT(max_x, 10 + w);
@@ -139,14 +150,7 @@ TEST(Text, DrawsInsideItsBoxAndScales) {
 TEST(Text, VerticalTextIsTallerThanWide) {
   RgbImage image(60, 200);
   plot::draw_text_vertical(image, 30, 100, "accuracy", colors::kBlack, 2);
-  int min_x = 1000, max_x = -1, min_y = 1000, max_y = -1;
-  for (int y = 0; y < image.height(); ++y) {
-    for (int x = 0; x < image.width(); ++x) {
-      if (image.at(x, y) == colors::kBlack) {
-        min_x = std::min(min_x, x), max_x = std::max(max_x, x), min_y = std::min(min_y, y), max_y = std::max(max_y, y);
-      }
-    }
-  }
+  const auto [min_x, max_x, min_y, max_y] = black_box(image);
   ASSERT_GE(max_x, 0);
   EXPECT_GT(max_y - min_y, 3 * (max_x - min_x));
   EXPECT_NEAR((min_y + max_y) / 2.0, 100.0, 6.0);

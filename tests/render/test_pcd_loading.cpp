@@ -18,11 +18,7 @@
 namespace handloco::render {
 namespace {
 
-using test::Bytes;
-using test::fails_with;
-using test::kNaN;
-using test::load_written;
-using test::write_bytes;
+using namespace test;  // cloud_test_support.hpp: crafted files, loading, failure checks
 
 struct Header {
   std::string fields = "x y z rgb";

@@ -13,11 +13,7 @@
 namespace handloco::render {
 namespace {
 
-using test::Bytes;
-using test::fails_with;
-using test::kNaN;
-using test::load_written;
-using test::write_bytes;
+using namespace test;  // cloud_test_support.hpp: crafted files, loading, failure checks
 
 const char* kRtabmapProperties =
     "property float x\nproperty float y\nproperty float z\n"

@@ -4,7 +4,8 @@
 add_library(handloco_core
   # hand/: joints, hand frames and the joint layouts of other formats (the pipe's input)
   src/hand/layouts.cpp
-  # pipe/: the per-frame pipe (features -> MLP -> gesture filter -> smoothing -> locomotion -> comfort),
+  # pipe/: the per-frame pipe (features -> MLP -> gesture filter -> smoothing -> locomotion -> comfort
+  # -> collision with its point index),
   # the model (GestureModel and its file) and the pipe's config file
   src/pipe/features.cpp
   src/pipe/mlp.cpp
@@ -12,6 +13,8 @@ add_library(handloco_core
   src/pipe/one_euro.cpp
   src/pipe/locomotion.cpp
   src/pipe/comfort.cpp
+  src/pipe/point_index.cpp
+  src/pipe/collision.cpp
   src/pipe/pipeline.cpp
   src/pipe/model_file.cpp
   src/pipe/config.cpp

@@ -52,7 +52,8 @@ TEST(Config, PrintedDefaultsNameEveryParameter) {
   EXPECT_EQ(j["format"], "handloco-config/1");
   EXPECT_EQ(j["gesture_filter"].size(), 7u);
   EXPECT_EQ(j["smoothing"]["position"].size(), 3u);
-  EXPECT_EQ(j["locomotion"].size(), 8u);
+  EXPECT_EQ(j["locomotion"].size(), 9u);
+  EXPECT_EQ(j["locomotion"]["collision"], nlohmann::json::parse(R"({"enabled": true, "radius_m": 0.25, "margin_m": 1.0})"));
   EXPECT_EQ(j["locomotion"]["speed_gain"].size(), 9u);
   EXPECT_EQ(j["comfort"].size(), 6u);
   EXPECT_EQ(j["comfort"]["vignette"].size(), 5u);
@@ -67,6 +68,7 @@ TEST(Config, NonDefaultValuesRoundTrip) {
   p.locomotion.translation_gain = 2.5;
   p.locomotion.speed_gain.enabled = true;
   p.locomotion.level_horizon = true;
+  p.collision = {false, 0.4, 2.5};
   p.comfort.max_angular_speed_dps = 45.0;
   p.comfort.decelerate_on_stop = false;
   p.filter.dwell_ms = 55.5;
@@ -124,6 +126,17 @@ TEST(Config, OutOfRangeAndWrongTypeAreErrors) {
   EXPECT_NE(what.find("timing.max_frame_gap_ms: must be > 0"), std::string::npos) << what;
   what = error_of(R"({"smoothing": {"position": {"beta": -2}}})");
   EXPECT_NE(what.find("smoothing.position.beta: must be >= 0"), std::string::npos) << what;
+  what = error_of("{\"locomotion\": {\"collision\": {\n\n\"radius_m\": 0}}}", &line);
+  EXPECT_EQ(line, 3);
+  EXPECT_NE(what.find("locomotion.collision.radius_m: must be > 0 and <= 10, got 0"), std::string::npos) << what;
+  what = error_of(R"({"locomotion": {"collision": {"margin_m": -0.5}}})");
+  EXPECT_NE(what.find("locomotion.collision.margin_m: must be >= 0 and <= 1000, got -0.5"), std::string::npos) << what;
+  what = error_of(R"({"locomotion": {"collision": {"enabled": 1}}})");
+  EXPECT_NE(what.find("locomotion.collision.enabled: must be true or false, got 1"), std::string::npos) << what;
+  what = error_of(R"({"locomotion": {"collision": {"size": 1}}})");
+  EXPECT_NE(what.find("locomotion.collision.size: unknown key (known here: enabled, radius_m, margin_m)"),
+            std::string::npos)
+      << what;
   what = error_of(R"({"comfort": 3})");
   EXPECT_NE(what.find("comfort: must be an object"), std::string::npos) << what;
   what = error_of("[1, 2]");

@@ -79,6 +79,16 @@ void ComfortLimiter::resync() {
   in_sync_ = true;
 }
 
+void ComfortLimiter::displace(const Eigen::Vector3d& offset) {
+  out_.view.position += offset;
+  previous_target_.position += offset;
+  const double length = offset.norm();
+  if (!(length > 0.0)) return;
+  const Eigen::Vector3d push = offset / length;
+  const double against = velocity_.dot(push);
+  if (against < 0.0) velocity_ -= against * push;
+}
+
 const ComfortOutput& ComfortLimiter::update(const Pose& target, Mode mode, const Eigen::Vector3d& pivot, double dt_s) {
   out_.limited = false;
   const bool engaged = mode != Mode::Fixed;

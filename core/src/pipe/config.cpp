@@ -216,6 +216,11 @@ nlohmann::ordered_json config_to_json(const PipelineParams& p) {
   loco["speed_gain"] = speed;
   loco["pivot_about_head"] = l.pivot_about_head;
   loco["level_horizon"] = l.level_horizon;
+  ordered collision;
+  collision["enabled"] = p.collision.enabled;
+  collision["radius_m"] = p.collision.radius_m;
+  collision["margin_m"] = p.collision.margin_m;
+  loco["collision"] = collision;
   j["locomotion"] = loco;
 
   const ComfortParams& c = p.comfort;
@@ -288,7 +293,7 @@ PipelineParams parse_config(const json& doc, const std::string& source_name, std
     const std::vector<std::string> at{"locomotion"};
     LocomotionParams& lp = p.locomotion;
     r.object(*l, at, {"direction", "rotation_frame", "rotation_axes", "translation_gain", "rotation_gain",
-                      "speed_gain", "pivot_about_head", "level_horizon"});
+                      "speed_gain", "pivot_about_head", "level_horizon", "collision"});
     r.name(*l, at, "direction", lp.direction, direction_from_name, "\"viewpoint\", \"world\"");
     r.name(*l, at, "rotation_frame", lp.rotation_frame, rotation_frame_from_name, "\"tracking\", \"reference\"");
     r.name(*l, at, "rotation_axes", lp.rotation_axes, rotation_axes_from_name, "\"full\", \"yaw\", \"yaw_pitch\"");
@@ -311,6 +316,13 @@ PipelineParams parse_config(const json& doc, const std::string& source_name, std
       r.number(*s, sat, "fast_angular_speed_dps", sg.fast_angular_speed_dps, 0.0, 36'000.0, true);
       r.number(*s, sat, "slow_angular_factor", sg.slow_angular_factor, 0.0, 100.0, true);
       r.number(*s, sat, "fast_angular_factor", sg.fast_angular_factor, 0.0, 100.0, true);
+    }
+    if (const json* c = Reader::find(*l, "collision")) {
+      const std::vector<std::string> cat{"locomotion", "collision"};
+      r.object(*c, cat, {"enabled", "radius_m", "margin_m"});
+      r.boolean(*c, cat, "enabled", p.collision.enabled);
+      r.number(*c, cat, "radius_m", p.collision.radius_m, 0.0, 10.0, true);
+      r.number(*c, cat, "margin_m", p.collision.margin_m, 0.0, 1000.0);
     }
     const SpeedGainParams& sg = lp.speed_gain;
     if (sg.fast_speed_mps <= sg.slow_speed_mps) {

@@ -135,6 +135,11 @@ void LocomotionController::continue_from(const Pose& view) {
   anchor_pending_ = true;
 }
 
+void LocomotionController::displace(const Eigen::Vector3d& offset) {
+  view_.position += offset;
+  view0_.position += offset;
+}
+
 void LocomotionController::reanchor(const Pose& wrist_in_tracking, const Pose* head_in_tracking) {
   const auto w = sanitised(wrist_in_tracking);
   if (!w) {

@@ -65,6 +65,7 @@ void validate(const PipelineParams& params) {
   validate(params.locomotion);
   validate(params.filter);
   validate(params.comfort);
+  validate(params.collision);
   const auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
   for (const OneEuroParams& p : {params.smoothing.position, params.smoothing.orientation}) {
     if (!positive(p.min_cutoff_hz) || !positive(p.derivative_cutoff_hz) || !(std::isfinite(p.beta) && p.beta >= 0.0)) {
@@ -93,7 +94,7 @@ const PipelineParams& validated(const PipelineParams& params) {
 }  // namespace
 
 Pipeline::Pipeline(GestureModel model, const std::string& model_name, PipelineParams params,
-                   Pose initial_view)
+                   Pose initial_view, std::shared_ptr<const PointIndex> collision_map)
     : model_(std::move(model)),
       classes_(GestureClasses::of(model_, model_name)),
       features_(model_.feature_set),
@@ -105,6 +106,7 @@ Pipeline::Pipeline(GestureModel model, const std::string& model_name, PipelinePa
       comfort_(params_.comfort, locomotion_.view()),
       feature_buffer_(features_.width()),
       probability_buffer_(model_.classes.size()) {
+  if (collision_map && params_.collision.enabled) collision_.emplace(params_.collision, std::move(collision_map));
   result_.view = locomotion_.view();
 }
 
@@ -280,6 +282,17 @@ void Pipeline::drive(Hand hand, const HandFrame* frame, const Pose* head_in, std
   result_.reanchored = locomotion_.anchored();
   result_.mode = locomotion_.mode();
   const ComfortOutput& shown = comfort_.update(target, result_.mode, pivot, dt_s);
+  result_.collision_limited = false;
+  if (collision_) {
+    const CollisionOutput& kept = collision_->update(shown.view, head_or_null);
+    if (kept.limited) {
+      const Eigen::Vector3d push = kept.view.position - shown.view.position;
+      locomotion_.displace(push);
+      comfort_.displace(push);  // `shown` is comfort's output: now the constrained view
+    }
+    result_.collision_limited = kept.limited;
+    result_.clearance_m = kept.clearance_m;
+  }
   if (comfort_.resync_due()) {
     // The display diverged from the target and is now at rest: continue from what is shown.
     locomotion_.continue_from(shown.view);

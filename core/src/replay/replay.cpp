@@ -69,7 +69,7 @@ nlohmann::json run_replay(const GestureModel& model, const ReplayOptions& option
   reader.set_salvage(options.salvage);
   PipelineParams params = options.pipeline;
   params.hand = options.hand;
-  Pipeline pipeline(model, options.model.string(), params, options.initial_view);
+  Pipeline pipeline(model, options.model.string(), params, options.initial_view, options.collision_map);
 
   std::error_code error;
   std::filesystem::create_directories(options.out_dir, error);

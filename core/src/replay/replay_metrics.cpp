@@ -26,6 +26,8 @@ void ReplayMetrics::add_motion(std::int64_t t_ns, const StepResult& step) {
   }
   max_vignette_ = std::max(max_vignette_, step.vignette);
   if (step.comfort_limited) ++comfort_limited_frames_;
+  if (step.collision_limited) ++collision_limited_frames_;
+  if (step.clearance_m) min_clearance_m_ = std::min(min_clearance_m_.value_or(*step.clearance_m), *step.clearance_m);
   if (step.reanchored) ++reanchors_;
   // Jitter: the second difference of the view position inside one translation engagement.
   if (step.mode == Mode::Translation && !step.reanchored) {
@@ -121,6 +123,8 @@ nlohmann::json ReplayMetrics::summary() const {
   s["max_vignette"] = max_vignette_;
   s["translation_jitter_mm"] = jitter_samples_ > 0 ? nlohmann::json(std::sqrt(jitter_sum_sq_mm_ / static_cast<double>(jitter_samples_))) : nlohmann::json();
   s["comfort_limited_frames"] = comfort_limited_frames_;
+  s["collision_limited_frames"] = collision_limited_frames_;
+  s["min_clearance_m"] = min_clearance_m_ ? nlohmann::json(*min_clearance_m_) : nlohmann::json(nullptr);
   s["reanchors"] = reanchors_;
   return s;
 }

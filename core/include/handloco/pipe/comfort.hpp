@@ -84,6 +84,10 @@ class ComfortLimiter {
   // the caller re-anchors locomotion at view() and calls resync().
   bool resync_due() const { return !in_sync_ && resting_; }
   void resync();
+  // The shown view was pushed by `offset` (world) after this stage (collision.hpp) and
+  // locomotion's target moves with it: both follow, and the velocity loses its
+  // component against the push (the blocked motion is dropped, as a cap drops it).
+  void displace(const Eigen::Vector3d& offset);
   void reset(const Pose& view);
 
   const ComfortOutput& last() const { return out_; }

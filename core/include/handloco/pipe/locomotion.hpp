@@ -176,6 +176,10 @@ class LocomotionController {
   // for a view that this pipe already displays (the comfort stage's), so that
   // continuing from it cannot move it by even a rounding step.
   void continue_from(const Pose& view);
+  // Moves the view and its onset anchor by `offset` (world) without an onset:
+  // a constraint (collision.hpp) pushed the shown view, and the following
+  // frames continue from there; the motion it blocked is dropped, not stored.
+  void displace(const Eigen::Vector3d& offset);
 
   // Re-records the onset anchors from the current view and this wrist without
   // moving the view and without changing the mode. An unusable wrist defers the

@@ -1,7 +1,11 @@
 #pragma once
 // The per-frame pipe for one operator:
 //   HandFrame → features → classifier (MLP) → gesture filter → mode
-//   wrist → One Euro smoothing → locomotion (gain, axes, pivot) → comfort → view.
+//   wrist → One Euro smoothing → locomotion (gain, axes, pivot) → comfort
+//         → collision and tether (only with a map) → view.
+// Collision comes last so that nothing after it can move the eye into the
+// map; what it changes is fed back to comfort and locomotion (displace()), so
+// both continue from the view that is shown (collision.hpp).
 // `handloco replay` and `handloco xr` both drive Pipeline::step, which is what
 // makes a replay a faithful test of the headset path.
 //
@@ -22,11 +26,13 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "handloco/pipe/collision.hpp"
 #include "handloco/pipe/comfort.hpp"
 #include "handloco/pipe/features.hpp"
 #include "handloco/pipe/gesture_filter.hpp"
@@ -86,6 +92,7 @@ struct PipelineParams {
   GestureFilterParams filter{};     // disabled: the argmax rule
   PoseSmoothingParams smoothing{};  // disabled: the raw wrist
   ComfortParams comfort{};          // disabled: no caps, no vignette
+  CollisionParams collision{};      // config: locomotion.collision; acts only with a map
   TimingParams timing{};
   HandChoice hand = Hand::Right;    // for the two-hand step()
   double handover_ms = 1000.0;      // >= 0: with `either`, how long a released hand still holds
@@ -126,6 +133,8 @@ struct StepResult {
   double angular_speed_dps = 0.0;
   double vignette = 0.0;                   // 0..1, for the renderer
   bool comfort_limited = false;            // a comfort cap changed this frame's motion
+  bool collision_limited = false;          // collision or tether changed this frame's view
+  std::optional<double> clearance_m;       // eye to the map's nearest point; nullopt: no collision map
   std::array<HandStep, 2> hands{};         // indexed by Hand
 };
 
@@ -145,9 +154,10 @@ class Pipeline {
  public:
   // Copies the model: the pipeline owns its inference scratch space. Throws
   // InputError for a model without the three classes, std::invalid_argument
-  // for bad params.
+  // for bad params. With a map (and params.collision.enabled) the eye is kept
+  // out of the map's points and inside its bounds plus the tether margin.
   Pipeline(GestureModel model, const std::string& model_name, PipelineParams params = {},
-           Pose initial_view = {});
+           Pose initial_view = {}, std::shared_ptr<const PointIndex> collision_map = nullptr);
 
   // One step with both hands' frames (either may be null, not both: throws
   // std::invalid_argument), the head pose in tracking space (may be null).
@@ -179,6 +189,7 @@ class Pipeline {
   LocomotionController locomotion_;
   PoseSmoother smoother_;
   ComfortLimiter comfort_;
+  std::optional<CollisionConstraint> collision_;  // engaged only with a map
   std::vector<float> feature_buffer_;
   std::vector<float> probability_buffer_;
   std::optional<std::int64_t> previous_t_ns_;

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "handloco/hand/hand_frame.hpp"
@@ -35,6 +36,9 @@ struct ReplayOptions {
   HandChoice hand = Hand::Right;  // the locomotion hand; replaces pipeline.hand
   PipelineParams pipeline;        // {}: the bare reference pipe; config.hpp's default_config(): recommended
   Pose initial_view;
+  // Optional: the map the eye may not enter or leave (collision.hpp), built once;
+  // null: no collision. pipeline.collision says how (and whether) it acts.
+  std::shared_ptr<const PointIndex> collision_map;
   // A capture whose last line was cut short (an interrupted recording) is an
   // error unless salvage is on: then its complete rows are replayed and the
   // summary's `dropped_cut_short` counts the dropped line.

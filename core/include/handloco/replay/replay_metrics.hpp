@@ -9,6 +9,8 @@
 //   max_angular_speed_dps  displayed views, over distinct timestamps
 //   translation_jitter_mm  RMS of the view position's second difference over
 //                          runs of three frames inside one translation engagement
+//   collision_limited_frames  frames whose view collision or tether changed
+//   min_clearance_m        the smallest eye-to-map distance seen (null: no map)
 
 #include <array>
 #include <cstdint>
@@ -72,6 +74,8 @@ class ReplayMetrics {
   double max_angular_speed_dps_ = 0.0;
   double max_vignette_ = 0.0;
   std::size_t comfort_limited_frames_ = 0;
+  std::size_t collision_limited_frames_ = 0;
+  std::optional<double> min_clearance_m_;  // nullopt: no collision map
   std::size_t reanchors_ = 0;
   std::size_t translation_run_ = 0;  // consecutive translation frames without an onset
   Eigen::Vector3d p1_ = Eigen::Vector3d::Zero(), p2_ = Eigen::Vector3d::Zero();  // the last two positions

@@ -1,5 +1,5 @@
 // handloco replay: a captured session through classifier, gesture filter,
-// smoothing, locomotion and comfort.
+// smoothing, locomotion, comfort and, with --cloud, collision with the map.
 
 #include <iostream>
 #include <map>
@@ -14,6 +14,7 @@
 #include "handloco/replay/replay.hpp"
 #include "handloco/replay/trajectory_plot.hpp"
 #ifdef HANDLOCO_HAS_RENDER
+#include "replay_map.hpp"
 #include "replay_render.hpp"
 #endif
 
@@ -32,6 +33,7 @@ struct ReplayFlags {
   bool no_smoothing = false;
   bool no_comfort = false;
   bool plot = false;
+  std::filesystem::path cloud;  // empty: no collision map
 #ifdef HANDLOCO_HAS_RENDER
   ReplayRenderFlags render;
 #endif
@@ -89,8 +91,21 @@ void add_replay_command(CLI::App& app, Action& action) {
                 "also draw DIR/trajectory.png: the viewpoint's path from above, its position and turn over time, "
                 "and the mode over time");
 
+  [[maybe_unused]] auto* cloud = cmd->add_option("--cloud", flags->cloud,
+                                "the map (PLY or PCD): the eye, a sphere of locomotion.collision.radius_m about the "
+                                "head, slides along its points instead of entering them and stays inside its bounds "
+                                "plus locomotion.collision.margin_m (off with locomotion.collision.enabled false); "
+                                "with --render also the scene drawn")
+                    ->option_text("FILE (default: no collision; --render draws assets/scenes/warehouse.ply)");
 #ifdef HANDLOCO_HAS_RENDER
   add_replay_render_options(cmd, flags->render);
+#else
+  cloud->check(CLI::Validator(
+      [](const std::string&) {
+        return std::string("this handloco was built without point-cloud support (render/, HANDLOCO_WITH_RENDER): "
+                           "it cannot read a map");
+      },
+      "FILE"));
 #endif
 
   cmd->callback([&action, flags] {
@@ -109,6 +124,15 @@ void add_replay_command(CLI::App& app, Action& action) {
 
       const GestureModel model = load_model(o.model);
 #ifdef HANDLOCO_HAS_RENDER
+      // The map before anything is written: a bad file leaves no output behind.
+      if (!flags->cloud.empty()) {
+        const CollisionMap map = load_collision_map(flags->cloud);
+        o.collision_map = map.index;
+        flags->render.cloud = flags->cloud;
+        std::cout << "replay: map " << flags->cloud.string() << ": " << map.index->size() << " points, indexed in "
+                  << map.build_s << " s" << (o.pipeline.collision.enabled ? "" : " (locomotion.collision off)")
+                  << '\n';
+      }
       // Set up (ffmpeg, cloud, Vulkan) before the replay, so a missing piece fails fast.
       std::optional<ReplayRender> render;
       if (!flags->render.dir.empty()) {
@@ -122,6 +146,10 @@ void add_replay_command(CLI::App& app, Action& action) {
                 << (hand == "either" ? "either hand" : "the " + hand + " hand") << " -> "
                 << (o.out_dir / "trajectory.csv").string()
                 << ", " << (o.out_dir / "summary.json").string() << '\n';
+      if (o.collision_map && o.pipeline.collision.enabled) {
+        std::cout << "replay: collision: " << summary["collision_limited_frames"].get<std::size_t>()
+                  << " frames limited, min clearance " << summary["min_clearance_m"].get<double>() << " m\n";
+      }
       if (o.salvage && summary["dropped_cut_short"].get<std::int64_t>() > 0) {
         std::cout << "replay: --salvage dropped the cut-short last line of " << o.capture.string() << '\n';
       }

@@ -32,7 +32,7 @@ struct ReplayRenderFlags {
   std::filesystem::path dir;  // empty: no rendering
   int every = 15;
   std::string size = "640x360";
-  std::filesystem::path cloud = "assets/scenes/warehouse.ply";
+  std::filesystem::path cloud = "assets/scenes/warehouse.ply";  // replay's --cloud, when given
   float voxel = 0.0f;
   std::filesystem::path video;
 };
@@ -68,9 +68,6 @@ inline void add_replay_render_options(CLI::App* cmd, ReplayRenderFlags& f) {
       ->check(CLI::Validator([](std::string& s) { return parse_replay_size(s, nullptr, nullptr); }, "WxH"))
       ->needs(render)
       ->option_text("WxH (default: 640x360)");
-  cmd->add_option("--cloud", f.cloud, "with --render: the scene (PLY or PCD)")
-      ->needs(render)
-      ->option_text("FILE (default: assets/scenes/warehouse.ply)");
   cmd->add_option("--voxel", f.voxel, "with --render: voxel-downsample the cloud first (metres), for speed")
       ->check(CLI::PositiveNumber)
       ->needs(render)

@@ -18,26 +18,30 @@ function(handloco_test_output var test_name)
   set(${var} ${HANDLOCO_TEST_OUTPUT_ROOT}/${test_name} PARENT_SCOPE)
 endfunction()
 
-# handloco_cli_case(test_name EXIT code [STDOUT regex] [STDERR regex] [FILES f...]
+# handloco_cli_case(test_name EXIT code [STDOUT regex] [STDERR regex] [FILES f...] [ABSENT f...]
 #                   [ENVIRONMENT VAR=value...] [FIXTURES fixture...] [PROGRAM path] ARGS args...)
 # Runs the handloco command (or PROGRAM) with ARGS; `<out>` in ARGS and FILES stands for the
 # test's own output folder, which ExpectRun.cmake empties before the run (a
-# stale file cannot pass for this run's output). FIXTURES: the fixtures the
+# stale file cannot pass for this run's output). ABSENT: files the run must not
+# leave (a failed command writes nothing half-done). FIXTURES: the fixtures the
 # test requires (whose outputs it reads).
 function(handloco_cli_case test_name)
-  cmake_parse_arguments(C "" "EXIT;STDOUT;STDERR;PROGRAM" "FILES;ARGS;ENVIRONMENT;FIXTURES" ${ARGN})
+  cmake_parse_arguments(C "" "EXIT;STDOUT;STDERR;PROGRAM" "FILES;ABSENT;ARGS;ENVIRONMENT;FIXTURES" ${ARGN})
   if(NOT C_PROGRAM)
     set(C_PROGRAM $<TARGET_FILE:handloco>)
   endif()
   handloco_test_output(dir ${test_name})
   list(TRANSFORM C_ARGS REPLACE "<out>" "${dir}")
   list(TRANSFORM C_FILES REPLACE "<out>" "${dir}")
+  list(TRANSFORM C_ABSENT REPLACE "<out>" "${dir}")
   # Lists travel to ExpectRun.cmake joined with '|' (no path or argument here contains one).
   string(REPLACE ";" "|" joined_args "${C_ARGS}")
   string(REPLACE ";" "|" joined_files "${C_FILES}")
+  string(REPLACE ";" "|" joined_absent "${C_ABSENT}")
   add_test(NAME ${test_name} COMMAND ${CMAKE_COMMAND}
     -DPROGRAM=${C_PROGRAM} -DOUT_DIR=${dir} "-DARGS=${joined_args}" -DEXPECT_EXIT=${C_EXIT}
     "-DEXPECT_STDOUT=${C_STDOUT}" "-DEXPECT_STDERR=${C_STDERR}" "-DEXPECT_FILES=${joined_files}"
+    "-DEXPECT_ABSENT=${joined_absent}"
     -P ${HANDLOCO_EXPECT_RUN})
   if(C_ENVIRONMENT)
     set_tests_properties(${test_name} PROPERTIES ENVIRONMENT "${C_ENVIRONMENT}")

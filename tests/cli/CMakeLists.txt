@@ -255,3 +255,28 @@ cli_case(train_cut_short EXIT 1 STDERR "the last line has no line end"
 foreach(case replay_cut_short replay_salvage eval_salvage train_cut_short)
   set_tests_properties(cli.${case} PROPERTIES FIXTURES_REQUIRED "cli_fixtures;cut_capture")
 endforeach()
+
+# replay --cloud: collision with a map (issue 14, item 1). The map is read by render/'s loader.
+set(demo_args --capture ${assets}/captures/demo.capture.csv --model ${assets}/models/gesture-pose.json)
+if(HANDLOCO_WITH_RENDER)
+  # The acceptance case: the demo at 5x translation gain stops in front of the wall (the eye never
+  # nearer its points than the 0.25 m radius; the positions are checked in
+  # CollisionPipe.DemoWithFiveTimesTheGainStopsInFrontOfTheWallAndPassesItWithoutTheMap).
+  cli_case(replay_cloud_wall EXIT 0
+    STDOUT "map .*wall\\.ply: [0-9]+ points, indexed in .*collision: [1-9][0-9]* frames limited, min clearance 0\\.25"
+    FILES <out>/wall/summary.json
+    ARGS replay ${demo_args} --config ${fixtures}/gain5.json --cloud ${fixtures}/wall.ply --out <out>/wall)
+  cli_case(replay_cloud_collision_off EXIT 0 STDOUT "wall\\.ply: [0-9]+ points.*\\(locomotion\\.collision off\\)"
+    FILES <out>/off/summary.json
+    ARGS replay ${demo_args} --config ${fixtures}/gain5_no_collision.json --cloud ${fixtures}/wall.ply --out <out>/off)
+  cli_case(replay_cloud_truncated EXIT 1 STDERR "truncated\\.ply:.*" ABSENT <out>/bad/summary.json <out>/bad/trajectory.csv
+    ARGS replay ${demo_args} --cloud ${fixtures}/truncated.ply --out <out>/bad)
+  cli_case(replay_cloud_missing EXIT 1 STDERR "no_such\\.ply" ABSENT <out>/missing/summary.json
+    ARGS replay ${demo_args} --cloud ${fixtures}/no_such.ply --out <out>/missing)
+  cli_case(replay_help_cloud EXIT 0 STDOUT "--cloud.*locomotion\\.collision\\.radius_m" ARGS replay --help)
+else()
+  # Without render/ there is no loader: --cloud is a usage error that says so, and nothing is written.
+  cli_case(replay_cloud_needs_render EXIT 2 STDERR "--cloud.*built without point-cloud support"
+    ABSENT <out>/x/summary.json
+    ARGS replay ${demo_args} --cloud ${fixtures}/wall.ply --out <out>/x)
+endif()

@@ -1,6 +1,7 @@
 # Runs PROGRAM ARGS and checks its exit code, stdout/stderr patterns and expected files.
 string(REPLACE "|" ";" ARGS "${ARGS}")
 string(REPLACE "|" ";" EXPECT_FILES "${EXPECT_FILES}")
+string(REPLACE "|" ";" EXPECT_ABSENT "${EXPECT_ABSENT}")
 # The test's own output folder starts empty: a file left by an earlier run
 # cannot pass for one this run should have written.
 if(OUT_DIR)
@@ -23,5 +24,10 @@ endif()
 foreach(file IN LISTS EXPECT_FILES)
   if(NOT EXISTS "${file}")
     message(FATAL_ERROR "expected output ${file} is missing\n${report}")
+  endif()
+endforeach()
+foreach(file IN LISTS EXPECT_ABSENT)
+  if(EXISTS "${file}")
+    message(FATAL_ERROR "${file} should not have been written\n${report}")
   endif()
 endforeach()

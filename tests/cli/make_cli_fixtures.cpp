@@ -1,6 +1,8 @@
 // Writes the CLI tests' inputs: the hand-built model and a short scripted capture.
 //   make_cli_fixtures DIR  ->  DIR/model.json, DIR/session.capture.csv, DIR/bad_quaternion.capture.csv
 //   and, for train / eval, DIR/train.capture.csv, heldout, positions_only, unknown_label (below)
+//   and, for replay --cloud, DIR/wall.ply (tests/core/wall_map.hpp), DIR/truncated.ply, DIR/gain5.json,
+//   DIR/gain5_no_collision.json
 
 #include <cstdio>
 #include <filesystem>
@@ -8,6 +10,7 @@
 
 #include "core/noisy_stick_hands.hpp"
 #include "core/test_hands.hpp"
+#include "core/wall_map.hpp"
 #include "handloco/io/capture_writer.hpp"
 #include "handloco/pipe/model_file.hpp"
 
@@ -83,6 +86,20 @@ int main(int argc, char** argv) {
     std::vector<CaptureRow> unknown_label = test::noisy_stick_rows(3, 13);
     unknown_label[4].label = "wave";
     write_capture(dir / "unknown_label.capture.csv", training_metadata, unknown_label);
+  }
+  {
+    // replay --cloud: the wall across the demo's way as an ASCII PLY, one that ends before its
+    // declared points, and the demo's config with a 5x translation gain (collision on and off).
+    const auto points = test::wall_map_points();
+    std::ofstream ply(dir / "wall.ply");
+    ply << "ply\nformat ascii 1.0\ncomment make_cli_fixtures: tests/core/wall_map.hpp\nelement vertex " << points.size()
+        << "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
+    for (const auto& p : points) ply << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+    std::ofstream(dir / "truncated.ply") << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                                            "property float y\nproperty float z\nend_header\n0 0 0\n";
+    std::ofstream(dir / "gain5.json") << R"({"locomotion": {"translation_gain": 5}})" << '\n';
+    std::ofstream(dir / "gain5_no_collision.json")
+        << R"({"locomotion": {"translation_gain": 5, "collision": {"enabled": false}}})" << '\n';
   }
   return 0;
 }

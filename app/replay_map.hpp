@@ -1,0 +1,39 @@
+#pragma once
+// `handloco replay --cloud F`: the map the eye collides with and is tethered to
+// (core's collision.hpp), loaded with render/'s cloud loader (so only in a
+// build with render/; core takes points and never sees a file format).
+// Included by cmd_replay.cpp only with HANDLOCO_HAS_RENDER.
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+#include "handloco/io/input_error.hpp"
+#include "handloco/pipe/point_index.hpp"
+#include "handloco/render/cloud_loader.hpp"
+
+namespace handloco::app {
+
+struct CollisionMap {
+  std::shared_ptr<const PointIndex> index;
+  double build_s = 0.0;  // the index's build time, for the log line
+};
+
+// Loads `path` (PLY or PCD) and indexes its points. A malformed file is the
+// loader's InputError (file:line: what); a file without points is one too.
+inline CollisionMap load_collision_map(const std::filesystem::path& path) {
+  const render::PointCloud cloud = render::load_point_cloud(path);
+  if (cloud.empty()) throw InputError(path.string(), 0, "the map has no points: nothing to collide with or tether to");
+  std::vector<Eigen::Vector3f> points;
+  points.reserve(cloud.size());
+  for (const render::CloudVertex& v : cloud.vertices) points.push_back(v.position());
+  const auto start = std::chrono::steady_clock::now();
+  CollisionMap map;
+  map.index = std::make_shared<const PointIndex>(std::move(points));
+  map.build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return map;
+}
+
+}  // namespace handloco::app

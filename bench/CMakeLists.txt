@@ -14,3 +14,8 @@ handloco_warnings(handloco_bench_data)
 add_executable(handloco_bench bench_main.cpp)
 target_link_libraries(handloco_bench PRIVATE handloco_bench_data_lib benchmark::benchmark)
 handloco_warnings(handloco_bench)
+
+# Collision with a map: the point index's build and the per-frame query on 10 M points (bench/README.md).
+add_executable(handloco_bench_collision bench_collision.cpp)
+target_link_libraries(handloco_bench_collision PRIVATE handloco::core benchmark::benchmark)
+handloco_warnings(handloco_bench_collision)

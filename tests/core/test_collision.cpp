@@ -79,6 +79,14 @@ TEST(Collision, EyeMovingStraightAtAWallStopsAtItsRadiusFromIt) {
   for (const auto& e : eyes) EXPECT_GE(brute_clearance(c.map(), e), kRadius - 1e-6);
 }
 
+TEST(Collision, AJumpFarPastTheWallInOneFrameStopsAtItToo) {
+  CollisionConstraint c({true, kRadius, 20.0}, wall());
+  c.update(at({0.3, 1.5, 1.0}), nullptr);
+  const CollisionOutput& out = c.update(at({0.3, 1.5, -9.0}), nullptr);  // 10 m: swept in stretches of r
+  EXPECT_NEAR(out.eye.z(), kRadius, 1e-4);
+  EXPECT_TRUE(out.limited);
+}
+
 TEST(Collision, ObliqueApproachSlidesAlongTheWallKeepingTheTangentialMotion) {
   CollisionConstraint c({true, kRadius, 1.0}, wall());
   // 30 degrees off the wall's normal: 1.6 cm into the wall and 1 cm along it per frame.

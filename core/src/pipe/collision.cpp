@@ -1,5 +1,6 @@
 #include "handloco/pipe/collision.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -15,9 +16,10 @@ struct Contact {
   Eigen::Vector3d point;    // the map point touched
 };
 
-// The first point the sphere (centre p, radius r) touches moving along d, if any.
-std::optional<Contact> first_contact(const PointIndex& map, const Eigen::Vector3d& p, const Eigen::Vector3d& d,
-                                     double r) {
+// The first point the sphere (centre p, radius r) touches moving along d, if any,
+// over one stretch short enough for one ball query.
+std::optional<Contact> first_contact_in(const PointIndex& map, const Eigen::Vector3d& p, const Eigen::Vector3d& d,
+                                        double r) {
   const double a = d.squaredNorm();
   const double half_length = 0.5 * std::sqrt(a);
   std::optional<Contact> first;
@@ -38,6 +40,24 @@ std::optional<Contact> first_contact(const PointIndex& map, const Eigen::Vector3
     if (!first || t < first->t) first = Contact{t, q};
   });
   return first;
+}
+
+// The same over any length: in stretches of at most r, nearest first, so that a
+// long motion (a view set far away) costs queries in proportion to its length
+// instead of one query over a ball as big as the motion.
+std::optional<Contact> first_contact(const PointIndex& map, const Eigen::Vector3d& p, const Eigen::Vector3d& d,
+                                     double r) {
+  const double stretches = std::ceil(d.norm() / r);
+  if (!(stretches > 1.0)) return first_contact_in(map, p, d, r);
+  const int n = static_cast<int>(std::min(stretches, 1e6));  // 1e6 stretches of r: past any map
+  for (int k = 0; k < n; ++k) {
+    const double t0 = static_cast<double>(k) / n, t1 = static_cast<double>(k + 1) / n;
+    if (auto contact = first_contact_in(map, p + t0 * d, (t1 - t0) * d, r)) {
+      contact->t = t0 + contact->t * (t1 - t0);
+      return contact;
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace

@@ -68,6 +68,12 @@ std::vector<handloco::Pose> walk(std::size_t frames) {
   return views;
 }
 
+// The walk's heading at frame i, 2 cm long: what locomotion adds to the shown view each frame.
+Eigen::Vector3d walk_step(std::size_t i) {
+  const double s = 0.02 * static_cast<double>(i);
+  return 0.02 * Eigen::Vector3d(1.0, 0.0, 0.6 * std::cos(0.2 * s)).normalized();
+}
+
 void BM_PointIndexBuild10M(benchmark::State& state) {
   const std::vector<Eigen::Vector3f> points = warehouse(10'000'000);
   for (auto _ : state) {
@@ -81,16 +87,23 @@ void BM_PointIndexBuild10M(benchmark::State& state) {
 }
 BENCHMARK(BM_PointIndexBuild10M)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
 
-// One frame of the collision stage on the 10 M map: tether, sweep with slides, clearance.
+// One frame of the collision stage on the 10 M map (tether, sweep with slides, clearance), as
+// the pipe drives it: each frame's target is the shown view moved by the frame's step, so the
+// eye runs into shelves and slides along them (limited_fraction: the frames in contact).
 void BM_CollisionFrame10M(benchmark::State& state) {
   CollisionConstraint constraint({true, 0.25, 1.0}, big_map());
-  const auto views = walk(20'000);
+  handloco::Pose target;
+  target.position = Eigen::Vector3d(-15.0, 1.6, 0.0);
   std::size_t i = 0, limited = 0;
+  double heading = 1.0;  // along +x, turning back at either end of the hall
   for (auto _ : state) {
-    const auto& out = constraint.update(views[i], nullptr);
+    const auto& out = constraint.update(target, nullptr);
     limited += out.limited ? 1 : 0;
     benchmark::DoNotOptimize(out.clearance_m);
-    i = (i + 1) % views.size();
+    if (out.eye.x() > 15.0) heading = -1.0;
+    if (out.eye.x() < -15.0) heading = 1.0;
+    target = out.view;
+    target.position += heading * walk_step(i++);
   }
   state.counters["limited_fraction"] = static_cast<double>(limited) / static_cast<double>(state.iterations());
 }

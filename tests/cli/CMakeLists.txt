@@ -258,6 +258,12 @@ endforeach()
 
 # replay --cloud: collision with a map (issue 14, item 1). The map is read by render/'s loader.
 set(demo_args --capture ${assets}/captures/demo.capture.csv --model ${assets}/models/gesture-pose.json)
+cli_case(config_check_bad_collision EXIT 1
+  STDERR "bad_collision\\.json:3: locomotion\\.collision\\.radius_m: must be > 0 and <= 10, got -1"
+  ARGS config --check ${fixtures}/bad_collision.json)
+cli_case(config_print_defaults_collision EXIT 0
+  STDOUT "\"collision\": \\{ *\"enabled\": true, *\"radius_m\": 0\\.25, *\"margin_m\": 1\\.0"
+  ARGS config --print-defaults)
 if(HANDLOCO_WITH_RENDER)
   # The acceptance case: the demo at 5x translation gain stops in front of the wall (the eye never
   # nearer its points than the 0.25 m radius; the positions are checked in

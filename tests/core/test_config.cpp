@@ -52,7 +52,8 @@ TEST(Config, PrintedDefaultsNameEveryParameter) {
   EXPECT_EQ(j["format"], "handloco-config/1");
   EXPECT_EQ(j["gesture_filter"].size(), 7u);
   EXPECT_EQ(j["smoothing"]["position"].size(), 3u);
-  EXPECT_EQ(j["locomotion"].size(), 8u);
+  EXPECT_EQ(j["locomotion"].size(), 9u);
+  EXPECT_EQ(j["locomotion"]["collision"], nlohmann::json::parse(R"({"enabled": true, "radius_m": 0.25, "margin_m": 1.0})"));
   EXPECT_EQ(j["locomotion"]["speed_gain"].size(), 9u);
   EXPECT_EQ(j["comfort"].size(), 6u);
   EXPECT_EQ(j["comfort"]["vignette"].size(), 5u);
@@ -67,6 +68,7 @@ TEST(Config, NonDefaultValuesRoundTrip) {
   p.locomotion.translation_gain = 2.5;
   p.locomotion.speed_gain.enabled = true;
   p.locomotion.level_horizon = true;
+  p.collision = {false, 0.4, 2.5};
   p.comfort.max_angular_speed_dps = 45.0;
   p.comfort.decelerate_on_stop = false;
   p.filter.dwell_ms = 55.5;
@@ -120,6 +122,11 @@ TEST(Config, OutOfRangeAndWrongTypeAreErrors) {
        "comfort.vignette.full_angular_speed_dps: must be > start_angular_speed_dps"},
       {R"({"timing": {"max_frame_gap_ms": 0}})", "timing.max_frame_gap_ms: must be > 0"},
       {R"({"smoothing": {"position": {"beta": -2}}})", "smoothing.position.beta: must be >= 0"},
+      {R"({"locomotion": {"collision": {"margin_m": -0.5}}})",
+       "locomotion.collision.margin_m: must be >= 0 and <= 1000, got -0.5"},
+      {R"({"locomotion": {"collision": {"enabled": 1}}})", "locomotion.collision.enabled: must be true or false, got 1"},
+      {R"({"locomotion": {"collision": {"size": 1}}})",
+       "locomotion.collision.size: unknown key (known here: enabled, radius_m, margin_m)"},
       {R"({"comfort": 3})", "comfort: must be an object"},
       {"[1, 2]", "must be an object"},
   };
@@ -127,6 +134,9 @@ TEST(Config, OutOfRangeAndWrongTypeAreErrors) {
     what = error_of(c.text);
     EXPECT_NE(what.find(c.error), std::string::npos) << c.text << " gave: " << what;
   }
+  what = error_of("{\"locomotion\": {\"collision\": {\n\n\"radius_m\": 0}}}", &line);
+  EXPECT_EQ(line, 3);
+  EXPECT_NE(what.find("locomotion.collision.radius_m: must be > 0 and <= 10, got 0"), std::string::npos) << what;
 }
 
 TEST(Config, FormatAndSyntax) {

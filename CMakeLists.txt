@@ -37,6 +37,7 @@ endif()
 # Every dependency comes from Debian bookworm packages; nothing is vendored or downloaded.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(nanoflann 1.4 REQUIRED)  # core/pipe/point_index.cpp: the map's k-d tree (header only)
 find_package(CLI11 2.0 REQUIRED)
 
 add_subdirectory(core)

@@ -71,6 +71,8 @@ target_include_directories(handloco_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(handloco_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+# nanoflann is header only and stays inside point_index.cpp: nothing to export to users.
+target_link_libraries(handloco_core PRIVATE $<BUILD_INTERFACE:nanoflann::nanoflann>)
 target_compile_features(handloco_core PUBLIC cxx_std_20)
 handloco_warnings(handloco_core)
 # stb (Debian libstb-dev) is header-only and private: png.cpp and plot.cpp use it,

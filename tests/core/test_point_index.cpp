@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "handloco/pipe/point_index.hpp"
+#include "support/allocation_counter.hpp"
 
 namespace handloco {
 namespace {
@@ -118,6 +119,25 @@ TEST(PointIndex, OnePointAndManyIdenticalPoints) {
   std::size_t n = 0;
   same.visit_within(Eigen::Vector3d(0, 0.5, 0), 0.5, [&](const Eigen::Vector3f&) { ++n; });
   EXPECT_EQ(n, 1000u);
+}
+
+TEST(PointIndex, QueriesAllocateNothing) {
+  // The collision stage asks these every frame: no heap allocation allowed there.
+  const PointIndex index(random_points(20000, 9));
+  const auto queries = random_queries(50, 10);
+  double found = 0.0;
+  long allocations = 0;
+  {
+    handloco::test::AllocationCounter counter;
+    for (const Eigen::Vector3d& q : queries) {
+      found += index.nearest(q)->distance;
+      if (const auto near = index.nearest(q, 0.2)) found += near->distance;
+      index.visit_within(q, 0.3, [&](const Eigen::Vector3f& p) { found += static_cast<double>(p.x()); });
+    }
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_TRUE(std::isfinite(found));
 }
 
 TEST(PointIndex, RejectsNoPointsAndNonFiniteOnes) {

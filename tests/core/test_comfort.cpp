@@ -327,6 +327,41 @@ TEST(HeadPivot, WhileRotatingTheHeadsWorldPositionStaysPut) {
   }
 }
 
+TEST(GrabTheWorld, TheFistsTurnIsCappedByTheAngularSpeedLimit) {
+  // fist_mode translate_yaw: the fist yaws 180 deg/s for 1 s without moving.
+  // Uncapped the view turns 180 deg; with the caps at most 60 deg/s a frame
+  // (60 deg in all), and either way the head's world position stays put.
+  for (bool comfort : {false, true}) {
+    PipelineParams p;
+    p.locomotion.fist_mode = FistMode::TranslateYaw;
+    p.comfort = caps();
+    p.comfort.enabled = comfort;
+    Pipeline pipe(test::hand_built_model(), "hand-built", p, pose({2, 0, -1}, yaw(40)));
+    const Pose head = pose({0.3, 1.6, 0.2}, yaw(-15));
+    const Vector3d head_world = Vector3d(2, 0, -1) + yaw(40) * head.position;
+    Quaterniond previous = yaw(40);
+    for (int i = 0; i <= 72; ++i) {
+      const double t = i * kDt;
+      const Pose wrist = pose({0.1, 1.2, -0.3}, yaw(180 * t));
+      const StepResult& r =
+          pipe.step(test::stick_hand(test::StickPose::Fist, wrist, static_cast<std::int64_t>(t * 1e9)), &head);
+      ASSERT_EQ(r.mode, Mode::Translation);
+      if (comfort) {
+        // 1e-6 deg: the frame times are whole nanoseconds, so dt is kDt only to ~1e-9 s.
+        ASSERT_LE(r.view.orientation.angularDistance(previous) * 180 / kPi, 60.0 * kDt + 1e-6) << i;
+      }
+      ASSERT_LT((r.view.position + r.view.orientation * head.position - head_world).norm(), 1e-9) << i;
+      ASSERT_LT((r.view.orientation * Vector3d::UnitY() - Vector3d::UnitY()).norm(), 1e-12) << i;  // a yaw only
+      previous = r.view.orientation;
+    }
+    const double turned = pipe.last().view.orientation.angularDistance(yaw(40)) * 180 / kPi;
+    EXPECT_NEAR(turned, comfort ? 60.0 : 180.0, 1e-6) << (comfort ? "capped" : "uncapped");
+    if (comfort) {
+      EXPECT_TRUE(pipe.last().comfort_limited);
+    }
+  }
+}
+
 TEST(HeadPivot, WithoutAHeadThePivotIsTheTrackingOrigin) {
   LocomotionController c({}, pose({1, 2, 3}));
   c.update(Mode::Rotation, pose({0, 1, 0}));

@@ -52,7 +52,8 @@ TEST(Config, PrintedDefaultsNameEveryParameter) {
   EXPECT_EQ(j["format"], "handloco-config/1");
   EXPECT_EQ(j["gesture_filter"].size(), 7u);
   EXPECT_EQ(j["smoothing"]["position"].size(), 3u);
-  EXPECT_EQ(j["locomotion"].size(), 9u);
+  EXPECT_EQ(j["locomotion"].size(), 10u);
+  EXPECT_EQ(j["locomotion"]["fist_mode"], "translate");  // the reference
   EXPECT_EQ(j["locomotion"]["collision"], nlohmann::json::parse(R"({"enabled": true, "radius_m": 0.25, "margin_m": 1.0})"));
   EXPECT_EQ(j["locomotion"]["speed_gain"].size(), 9u);
   EXPECT_EQ(j["comfort"].size(), 6u);
@@ -65,6 +66,7 @@ TEST(Config, NonDefaultValuesRoundTrip) {
   p.locomotion.direction = Direction::WorldFollowsHand;
   p.locomotion.rotation_frame = RotationFrame::Reference;
   p.locomotion.rotation_axes = RotationAxes::YawPitch;
+  p.locomotion.fist_mode = FistMode::TranslateYaw;
   p.locomotion.translation_gain = 2.5;
   p.locomotion.speed_gain.enabled = true;
   p.locomotion.level_horizon = true;
@@ -75,6 +77,7 @@ TEST(Config, NonDefaultValuesRoundTrip) {
   p.smoothing.position.beta = 3.25;
   p.untracked_wrist_is_low_confidence = true;
   const std::string text = config_text(p);
+  EXPECT_NE(text.find("\"fist_mode\": \"translate_yaw\""), std::string::npos);
   EXPECT_EQ(config_text(load_config(write("custom.json", text))), text);
 }
 
@@ -134,6 +137,11 @@ TEST(Config, OutOfRangeAndWrongTypeAreErrors) {
     what = error_of(c.text);
     EXPECT_NE(what.find(c.error), std::string::npos) << c.text << " gave: " << what;
   }
+  what = error_of("{\"locomotion\": {\n\"fist_mode\": \"yaw\"}}", &line);
+  EXPECT_EQ(line, 2);
+  EXPECT_NE(what.find("bad.json:2: locomotion.fist_mode: must be one of \"translate\", \"translate_yaw\""),
+            std::string::npos)
+      << what;
   what = error_of("{\"locomotion\": {\"collision\": {\n\n\"radius_m\": 0}}}", &line);
   EXPECT_EQ(line, 3);
   EXPECT_NE(what.find("locomotion.collision.radius_m: must be > 0 and <= 10, got 0"), std::string::npos) << what;

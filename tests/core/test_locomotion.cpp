@@ -533,5 +533,175 @@ TEST(LocomotionRobustness, LongRandomSessionStaysFiniteAndUnit) {
   }
 }
 
+// ---------------------------------------------------------------- grab the world (fist_mode translate_yaw)
+
+LocomotionParams grab(Direction d = Direction::ViewpointFollowsHand) {
+  LocomotionParams p = params(d);
+  p.fist_mode = FistMode::TranslateYaw;
+  return p;
+}
+
+TEST(LocomotionFistMode, Names) {
+  for (FistMode m : {FistMode::Translate, FistMode::TranslateYaw}) EXPECT_EQ(fist_mode_from_name(fist_mode_name(m)), m);
+  EXPECT_EQ(fist_mode_name(FistMode::TranslateYaw), "translate_yaw");
+  EXPECT_EQ(LocomotionParams{}.fist_mode, FistMode::Translate);  // the reference is the default
+  EXPECT_FALSE(fist_mode_from_name("yaw").has_value());
+}
+
+TEST(LocomotionFistMode, TranslateIsTheReferenceEquationBitForBit) {
+  // A wandering, turning wrist with a head, in every mode: in Translation the
+  // view is P_v0 + R(q_v0)·(P_w − P_w0) evaluated exactly as before this
+  // option existed, its orientation the onset's, bit for bit; and a controller
+  // told Translate explicitly matches the default one bit for bit everywhere.
+  LocomotionParams explicit_translate;
+  explicit_translate.fist_mode = FistMode::Translate;
+  LocomotionController c({}, pose({1, 0, -1}, yaw(10)));
+  LocomotionController e(explicit_translate, pose({1, 0, -1}, yaw(10)));
+  const Pose head = pose({0.3, 1.6, 0.2}, yaw(-15));
+  const Mode seq[] = {Mode::Translation, Mode::Rotation, Mode::Translation, Mode::Fixed, Mode::Translation};
+  int frame = 0;
+  for (Mode m : seq) {
+    Pose v0, w0;
+    for (int i = 0; i < 60; ++i, ++frame) {
+      const double t = frame * 0.01;
+      LocomotionInput in;
+      in.mode = m;
+      in.head = &head;
+      in.wrist = pose({0.2 * std::sin(t), 1 + 0.1 * std::cos(1.3 * t), -0.3 + 0.05 * t},
+                      about(20 * t, {std::sin(t), 1, 0.3}));
+      if (i == 0) v0 = c.view();
+      c.update(in);
+      e.update(in);
+      ASSERT_TRUE(bit_equal(c.view(), e.view())) << frame;
+      if (i == 0) w0 = in.wrist;
+      if (m != Mode::Translation) continue;
+      const Vector3d expected = v0.position + Vector3d(v0.orientation * Vector3d(in.wrist.position - w0.position));
+      ASSERT_TRUE(bit_equal(c.view(), Pose{expected, v0.orientation})) << frame;
+    }
+  }
+}
+
+TEST(LocomotionFistMode, WristYawOf30DegreesTurnsTheView30AboutUp) {
+  // View at onset yawed 20°; the fist yaws 30° about +Y without moving:
+  // q_v = q_v0 · R_y(30°) = R_y(50°) (WorldFollowsHand: R_y(−10°)). No head:
+  // the pivot is the tracking origin, so the position stays P_v0.
+  for (Direction d : {Direction::ViewpointFollowsHand, Direction::WorldFollowsHand}) {
+    LocomotionController c(grab(d), pose({1, 2, 3}, yaw(20)));
+    const Quaterniond q_w0 = about(35, {0.2, 1, 0.4});  // any onset wrist
+    c.update(Mode::Translation, pose({0.1, 1, -0.3}, q_w0));
+    c.update(Mode::Translation, pose({0.1, 1, -0.3}, yaw(30) * q_w0));
+    expect_quat_near(c.view().orientation, yaw(d == Direction::ViewpointFollowsHand ? 50 : -10));
+    expect_vec_near(c.view().position, {1, 2, 3});
+  }
+}
+
+TEST(LocomotionFistMode, PureTranslationMovesAsTranslateDoes) {
+  // Without a turn of the wrist the two fist modes agree (to rounding: the
+  // yaw path composes q_v0 with the identity), with a head and a gain.
+  LocomotionParams ref;
+  ref.translation_gain = 2.5;
+  LocomotionParams yawing = grab();
+  yawing.translation_gain = 2.5;
+  const Pose v0 = pose({1, 2, 3}, yaw(90));
+  const Pose head = pose({0.3, 1.6, 0.2}, yaw(-15));
+  LocomotionController a(ref, v0), b(yawing, v0);
+  for (int i = 0; i <= 40; ++i) {
+    LocomotionInput in;
+    in.mode = Mode::Translation;
+    in.head = &head;
+    in.wrist = pose(Vector3d(0.2, 1.0, -0.3) + i * Vector3d(0.001, 0.002, -0.003), about(25, {1, 1, 0}));
+    a.update(in);
+    b.update(in);
+    expect_vec_near(b.view().position, a.view().position);
+    expect_quat_near(b.view().orientation, v0.orientation);
+  }
+  expect_vec_near(a.view().position, Vector3d(1, 2, 3) + yaw(90) * Vector3d(0.1, 0.2, -0.3));  // 2.5 × 40 steps
+}
+
+TEST(LocomotionFistMode, RollAndPitchOfTheWristDoNotTurnTheView) {
+  for (const Vector3d& axis : {Vector3d(1, 0, 0), Vector3d(0, 0, 1), Vector3d(1, 0, 1)}) {
+    LocomotionController c(grab(), pose({0, 0, 0}, yaw(20)));
+    const Quaterniond q_w0 = about(35, {0.2, 1, 0.4});
+    c.update(Mode::Translation, pose({0, 1, 0}, q_w0));
+    c.update(Mode::Translation, pose({0, 1, 0}, about(40, axis) * q_w0));  // tracking-space pitch / roll
+    expect_quat_near(c.view().orientation, yaw(20));
+  }
+  // A mixed turn keeps its twist about +Y only: up stays up.
+  LocomotionController c(grab(), pose({0, 0, 0}));
+  c.update(Mode::Translation, pose({0, 1, 0}));
+  c.update(Mode::Translation, pose({0, 1, 0}, yaw(40) * about(20, Vector3d::UnitX())));
+  expect_vec_near(c.view().orientation * Vector3d::UnitY(), Vector3d::UnitY());
+}
+
+TEST(LocomotionFistMode, TheHeadIsThePivotAndTheTranslationCarriesIt) {
+  // Head 30 cm right, 20 cm behind, 1.6 m up (tracking); view at (2, 0, −1) yawed 40°.
+  // The wrist only turns: the head's world position P_v + R(q_v)·h stays put.
+  // Then it also moves 0.1 m forward: the head moves by R(q_v0)·(0, 0, −0.1) only.
+  const Pose v0 = pose({2, 0, -1}, yaw(40));
+  const Pose head = pose({0.3, 1.6, 0.2}, yaw(-15));
+  const Vector3d head_world = v0.position + v0.orientation * head.position;
+  LocomotionController c(grab(), v0);
+  LocomotionInput in;
+  in.mode = Mode::Translation;
+  in.head = &head;
+  const Vector3d w0(0.1, 1.2, -0.3);
+  for (int i = 0; i <= 30; ++i) {
+    in.wrist = pose(w0, yaw(i));
+    c.update(in);
+    expect_vec_near(c.view().position + c.view().orientation * head.position, head_world);
+  }
+  expect_quat_near(c.view().orientation, yaw(70));
+  in.wrist = pose(w0 + Vector3d(0, 0, -0.1), yaw(30));
+  c.update(in);
+  expect_vec_near(c.view().position + c.view().orientation * head.position,
+                  head_world + yaw(40) * Vector3d(0, 0, -0.1));
+}
+
+TEST(LocomotionFistMode, OnsetReturnsTheStoredViewAndSwitchesNeverJump) {
+  // Onset after a rotation with a wrist yawed far from where the view is:
+  // the first fist frame is the view before it, bit for bit.
+  for (Direction d : {Direction::ViewpointFollowsHand, Direction::WorldFollowsHand}) {
+    LocomotionController c(grab(d), pose({1, 0, -1}, yaw(10)));
+    const Pose head = pose({0.3, 1.6, 0.2});
+    LocomotionInput in;
+    in.head = &head;
+    in.mode = Mode::Rotation;
+    in.wrist = pose({0, 1, 0});
+    c.update(in);
+    in.wrist = pose({0, 1, 0}, yaw(25) * about(10, Vector3d::UnitX()));
+    c.update(in);
+    for (Mode m : {Mode::Translation, Mode::Fixed, Mode::Translation}) {
+      const Pose before = c.view();
+      in.mode = m;
+      in.wrist = pose({0.3, 1.1, -0.2}, about(70, {0.3, 1, 0.2}));
+      c.update(in);
+      EXPECT_TRUE(c.anchored());
+      EXPECT_TRUE(bit_equal(c.view(), before)) << mode_name(m);
+    }
+  }
+}
+
+TEST(LocomotionFistMode, RotationGainAndSpeedGainShapeTheTurn) {
+  // The incremental path: gain 2 doubles the yaw (10 + 2 × 30), and with the
+  // speed gain a slow turn (below 20°/s) gets 0.5 of it; translation as usual.
+  LocomotionParams p = grab();
+  p.rotation_gain = 2.0;
+  LocomotionController c(p, pose({0, 0, 0}, yaw(10)));
+  for (int i = 0; i <= 30; ++i) c.update(Mode::Translation, pose({0.001 * i, 1, 0}, yaw(i)));
+  expect_quat_near(c.view().orientation, yaw(70), 1e-9);
+  expect_vec_near(c.view().position, yaw(10) * Vector3d(0.03, 0, 0), 1e-12);
+  p = grab();
+  p.speed_gain.enabled = true;
+  LocomotionController s(p);
+  LocomotionInput in;
+  in.mode = Mode::Translation;
+  in.dt_s = 0.1;  // 1° a frame: 10°/s, the slow end
+  for (int i = 0; i <= 30; ++i) {
+    in.wrist = pose({0, 1, 0}, yaw(i));
+    s.update(in);
+  }
+  expect_quat_near(s.view().orientation, yaw(15), 1e-9);
+}
+
 }  // namespace
 }  // namespace handloco

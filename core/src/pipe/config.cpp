@@ -201,6 +201,7 @@ nlohmann::ordered_json config_to_json(const PipelineParams& p) {
   loco["direction"] = std::string(direction_name(l.direction));
   loco["rotation_frame"] = std::string(rotation_frame_name(l.rotation_frame));
   loco["rotation_axes"] = std::string(rotation_axes_name(l.rotation_axes));
+  loco["fist_mode"] = std::string(fist_mode_name(l.fist_mode));
   loco["translation_gain"] = l.translation_gain;
   loco["rotation_gain"] = l.rotation_gain;
   ordered speed;
@@ -292,11 +293,12 @@ PipelineParams parse_config(const json& doc, const std::string& source_name, std
   if (const json* l = Reader::find(doc, "locomotion")) {
     const std::vector<std::string> at{"locomotion"};
     LocomotionParams& lp = p.locomotion;
-    r.object(*l, at, {"direction", "rotation_frame", "rotation_axes", "translation_gain", "rotation_gain",
+    r.object(*l, at, {"direction", "rotation_frame", "rotation_axes", "fist_mode", "translation_gain", "rotation_gain",
                       "speed_gain", "pivot_about_head", "level_horizon", "collision"});
     r.name(*l, at, "direction", lp.direction, direction_from_name, "\"viewpoint\", \"world\"");
     r.name(*l, at, "rotation_frame", lp.rotation_frame, rotation_frame_from_name, "\"tracking\", \"reference\"");
     r.name(*l, at, "rotation_axes", lp.rotation_axes, rotation_axes_from_name, "\"full\", \"yaw\", \"yaw_pitch\"");
+    r.name(*l, at, "fist_mode", lp.fist_mode, fist_mode_from_name, "\"translate\", \"translate_yaw\"");
     r.number(*l, at, "translation_gain", lp.translation_gain, 0.0, 100.0, true);
     r.number(*l, at, "rotation_gain", lp.rotation_gain, 0.0, 100.0, true);
     r.boolean(*l, at, "pivot_about_head", lp.pivot_about_head);

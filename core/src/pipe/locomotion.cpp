@@ -47,6 +47,16 @@ std::optional<Enum> enum_from_name(std::string_view name, std::initializer_list<
   return std::nullopt;
 }
 
+// The twist about +Y of the swing-twist decomposition of a unit quaternion:
+// the part of the turn that is a yaw.
+Eigen::Quaterniond yaw_twist(const Eigen::Quaterniond& delta) {
+  Eigen::Quaterniond twist(delta.w(), 0.0, delta.y(), 0.0);
+  const double n = twist.norm();
+  if (!(n > 1e-12)) return Eigen::Quaterniond::Identity();  // a half-turn swing: no defined yaw
+  twist.coeffs() /= n;
+  return twist;
+}
+
 }  // namespace
 
 std::string_view mode_name(Mode mode) {
@@ -89,6 +99,14 @@ std::string_view rotation_axes_name(RotationAxes axes) {
 
 std::optional<RotationAxes> rotation_axes_from_name(std::string_view name) {
   return enum_from_name(name, {RotationAxes::Full, RotationAxes::Yaw, RotationAxes::YawPitch}, rotation_axes_name);
+}
+
+std::string_view fist_mode_name(FistMode mode) {
+  return mode == FistMode::TranslateYaw ? "translate_yaw" : "translate";
+}
+
+std::optional<FistMode> fist_mode_from_name(std::string_view name) {
+  return enum_from_name(name, {FistMode::Translate, FistMode::TranslateYaw}, fist_mode_name);
 }
 
 double speed_factor(double speed, double slow_speed, double fast_speed, double slow_factor, double fast_factor) {
@@ -221,16 +239,24 @@ const Pose& LocomotionController::update(const LocomotionInput& input) {
       // Held bit-exactly: nothing is recomputed from the anchors.
       return view_;
     case Mode::Translation: {
-      const Eigen::Vector3d p = translated(wrist->position, dt_s);
+      const Eigen::Vector3d t = translated(wrist->position, dt_s);
+      // Grab the world: the view also turns by the hand's yaw (Tracking frame)
+      // about the head, which the translation carries. Translate keeps the
+      // stored orientation untouched.
+      const bool turn = params_.fist_mode == FistMode::TranslateYaw;
+      const Eigen::Quaterniond q =
+          turn ? (view0_.orientation * yaw_twist(hand_turn(wrist->orientation, dt_s))).normalized() : view_.orientation;
       wrist_prev_ = *wrist;
-      if (!finite(p)) break;  // overflow from absurd inputs: hold
+      const Eigen::Vector3d p = turn ? pivoted(q, t) : t;
+      if (!finite(q) || !finite(p)) break;  // overflow from absurd inputs: hold
+      view_.orientation = q;
       view_.position = p;
       return view_;
     }
     case Mode::Rotation: {
       const Eigen::Quaterniond q = levelled(rotated(wrist->orientation, dt_s));
       wrist_prev_ = *wrist;
-      const Eigen::Vector3d p = pivoted(q);
+      const Eigen::Vector3d p = pivoted(q, view0_.position);
       if (!finite(q) || !finite(p)) break;
       view_.orientation = q;
       view_.position = p;
@@ -265,43 +291,43 @@ Eigen::Vector3d LocomotionController::translated(const Eigen::Vector3d& wrist_po
                                                               : Eigen::Vector3d(view0_.position - delta_world);
 }
 
+Eigen::Quaterniond LocomotionController::hand_turn(const Eigen::Quaterniond& q_wt, double dt_s) {
+  // The hand's turn since onset in tracking axes with the direction applied:
+  // D = q_wt q_w0⁻¹ or D⁻¹ from the anchors, or, when shaped, each frame's
+  // tracking-space increment with its angle scaled by the gain (and the speed
+  // factor), summed since the onset. Inputs are unit (sanitised), so
+  // conjugate() is the inverse.
+  const bool follow = params_.direction == Direction::ViewpointFollowsHand;
+  if (!incremental()) {
+    const Eigen::Quaterniond& q_w0 = wrist0_.orientation;
+    return follow ? q_wt * q_w0.conjugate() : q_w0 * q_wt.conjugate();
+  }
+  const Eigen::Vector3d step = quaternion_log(q_wt * wrist_prev_.orientation.conjugate());
+  if (params_.speed_gain.enabled && dt_s > 0.0) {
+    const SpeedGainParams& s = params_.speed_gain;
+    const double dps = step.norm() / dt_s * 180.0 / std::numbers::pi;
+    rotation_factor_ = speed_factor(dps, s.slow_angular_speed_dps, s.fast_angular_speed_dps,
+                                    s.slow_angular_factor, s.fast_angular_factor);
+  }
+  const double scale = params_.rotation_gain * (params_.speed_gain.enabled ? rotation_factor_ : 1.0);
+  shaped_turn_ = (quaternion_exp(scale * step) * shaped_turn_).normalized();
+  return follow ? shaped_turn_ : shaped_turn_.conjugate();
+}
+
 Eigen::Quaterniond LocomotionController::rotated(const Eigen::Quaterniond& q_wt, double dt_s) {
-  // Inputs are unit (sanitised), so conjugate() is the inverse.
   const Eigen::Quaterniond& q_w0 = wrist0_.orientation;
   const Eigen::Quaterniond& q_v0 = view0_.orientation;
-  const bool follow = params_.direction == Direction::ViewpointFollowsHand;
-  const bool tracking = params_.rotation_frame == RotationFrame::Tracking;
   Eigen::Quaterniond q;
-  if (!incremental()) {
-    if (tracking) {
-      // D = q_wt q_w0⁻¹ (tracking-space delta); world rotation q_v0 D q_v0⁻¹
-      // applied on the left of q_v0 collapses to q_v0 · D.
-      const Eigen::Quaterniond d = follow ? q_wt * q_w0.conjugate() : q_w0 * q_wt.conjugate();
-      q = q_v0 * constrained(d, right0_);
-    } else {
-      // The reference paper: body-frame delta B = q_w0⁻¹ q_wt on the left of q_v0.
-      const Eigen::Quaterniond b = q_w0.conjugate() * q_wt;
-      q = constrained(follow ? b : b.conjugate(), q_v0 * right0_) * q_v0;
-    }
+  if (params_.rotation_frame == RotationFrame::Tracking) {
+    // The world rotation q_v0 D q_v0⁻¹ applied on the left of q_v0 collapses to q_v0 · D.
+    q = q_v0 * constrained(hand_turn(q_wt, dt_s), right0_);
+  } else if (!incremental()) {
+    // The reference paper: body-frame delta B = q_w0⁻¹ q_wt on the left of q_v0.
+    const Eigen::Quaterniond b = q_w0.conjugate() * q_wt;
+    q = constrained(params_.direction == Direction::ViewpointFollowsHand ? b : b.conjugate(), q_v0 * right0_) * q_v0;
   } else {
-    // The shaped turn: each frame's tracking-space increment, its angle
-    // scaled by the gain (and the speed factor), summed since the onset.
-    const Eigen::Vector3d step = quaternion_log(q_wt * wrist_prev_.orientation.conjugate());
-    if (params_.speed_gain.enabled && dt_s > 0.0) {
-      const SpeedGainParams& s = params_.speed_gain;
-      const double dps = step.norm() / dt_s * 180.0 / std::numbers::pi;
-      rotation_factor_ = speed_factor(dps, s.slow_angular_speed_dps, s.fast_angular_speed_dps,
-                                      s.slow_angular_factor, s.fast_angular_factor);
-    }
-    const double scale = params_.rotation_gain * (params_.speed_gain.enabled ? rotation_factor_ : 1.0);
-    shaped_turn_ = (quaternion_exp(scale * step) * shaped_turn_).normalized();
-    const Eigen::Quaterniond d = follow ? shaped_turn_ : shaped_turn_.conjugate();
-    if (tracking) {
-      q = q_v0 * constrained(d, right0_);
-    } else {
-      // B = q_w0⁻¹ D q_w0: the same turn in the wrist's onset body axes.
-      q = constrained(q_w0.conjugate() * d * q_w0, q_v0 * right0_) * q_v0;
-    }
+    // B = q_w0⁻¹ D q_w0: the shaped turn in the wrist's onset body axes.
+    q = constrained(q_w0.conjugate() * hand_turn(q_wt, dt_s) * q_w0, q_v0 * right0_) * q_v0;
   }
   q.normalize();
   return q;
@@ -312,14 +338,8 @@ Eigen::Quaterniond LocomotionController::constrained(const Eigen::Quaterniond& d
   switch (params_.rotation_axes) {
     case RotationAxes::Full:
       return delta;
-    case RotationAxes::Yaw: {
-      // The twist about +Y of the swing-twist decomposition.
-      Eigen::Quaterniond twist(delta.w(), 0.0, delta.y(), 0.0);
-      const double n = twist.norm();
-      if (!(n > 1e-12)) return Eigen::Quaterniond::Identity();  // a half-turn swing: no defined yaw
-      twist.coeffs() /= n;
-      return twist;
-    }
+    case RotationAxes::Yaw:
+      return yaw_twist(delta);
     case RotationAxes::YawPitch: {
       // In the heading frame H (its X along the head's flattened right axis),
       // the turned forward vector f = D' (0, 0, -1) gives yaw ψ and pitch θ
@@ -339,10 +359,12 @@ Eigen::Quaterniond LocomotionController::constrained(const Eigen::Quaterniond& d
   return delta;
 }
 
-Eigen::Vector3d LocomotionController::pivoted(const Eigen::Quaterniond& q_v) const {
-  // The head's world position at onset, P_v0 + R(q_v0) h0, is kept fixed.
-  if (!has_head0_) return view0_.position;
-  return view0_.position + view0_.orientation * head0_ - q_v * head0_;
+Eigen::Vector3d LocomotionController::pivoted(const Eigen::Quaterniond& q_v, const Eigen::Vector3d& carried) const {
+  // `carried` is where the view would be without the turn (P_v0 in rotation,
+  // the translated position in grab-the-world); the head's world position
+  // there, carried + R(q_v0) h0, is kept fixed while the view turns to q_v.
+  if (!has_head0_) return carried;
+  return carried + view0_.orientation * head0_ - q_v * head0_;
 }
 
 Eigen::Quaterniond LocomotionController::levelled(const Eigen::Quaterniond& q_v) const {

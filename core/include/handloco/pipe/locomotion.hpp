@@ -48,6 +48,15 @@
 //   horizon levelling  optional: in rotation the view is rolled back so the
 //     head's horizontal right axis stays horizontal in the world.
 //
+// Grab the world (FistMode::TranslateYaw, optional; the default Translate is
+// the reference): in Translation the fist also turns the view by the yaw
+// Y = twist_+Y(D) of the wrist's tracking-space turn D since onset (direction
+// and rotation_gain as in rotation, the Tracking frame whatever
+// rotation_frame says), pivoting about the head while the head is carried by
+// the translation: with T(t) the translation equation's position,
+//   q_v(t) = q_v0 · Y        P_v(t) = T(t) + R(q_v0) h0 − R(q_v(t)) h0
+// (no head: P_v(t) = T(t)). Its pure yaw keeps a level view level.
+//
 // Fixed (unknown gesture): the stored pose is returned untouched, bit-exact.
 //
 // Every mode change re-anchors from the current view and the current wrist,
@@ -101,6 +110,14 @@ enum class RotationAxes : std::uint8_t {
 std::string_view rotation_axes_name(RotationAxes axes);  // "full", "yaw", "yaw_pitch"
 std::optional<RotationAxes> rotation_axes_from_name(std::string_view name);
 
+enum class FistMode : std::uint8_t {
+  Translate,     // the fist only moves the view (the reference)
+  TranslateYaw,  // "grab the world": the fist moves and turns the view about +Y
+};
+
+std::string_view fist_mode_name(FistMode mode);  // "translate", "translate_yaw"
+std::optional<FistMode> fist_mode_from_name(std::string_view name);
+
 // A factor on the gain that ramps linearly from slow_factor at or below
 // slow_speed to fast_factor at or above fast_speed (PRISM-like when
 // slow_factor < 1: Frees and Kessler, IEEE VR 2005).
@@ -123,6 +140,7 @@ struct LocomotionParams {
   Direction direction = Direction::ViewpointFollowsHand;
   RotationFrame rotation_frame = RotationFrame::Tracking;
   RotationAxes rotation_axes = RotationAxes::Full;
+  FistMode fist_mode = FistMode::Translate;
   double translation_gain = 1.0;  // control-display gain (> 0)
   double rotation_gain = 1.0;     // (> 0)
   SpeedGainParams speed_gain{};
@@ -191,9 +209,10 @@ class LocomotionController {
   void anchor(const Pose& wrist, const Pose* head);  // wrist already sanitised
   bool incremental() const;
   Eigen::Vector3d translated(const Eigen::Vector3d& wrist_position, double dt_s);
+  Eigen::Quaterniond hand_turn(const Eigen::Quaterniond& wrist_orientation, double dt_s);
   Eigen::Quaterniond rotated(const Eigen::Quaterniond& wrist_orientation, double dt_s);
   Eigen::Quaterniond constrained(const Eigen::Quaterniond& delta, const Eigen::Vector3d& right) const;
-  Eigen::Vector3d pivoted(const Eigen::Quaterniond& q_v) const;
+  Eigen::Vector3d pivoted(const Eigen::Quaterniond& q_v, const Eigen::Vector3d& carried) const;
   Eigen::Quaterniond levelled(const Eigen::Quaterniond& q_v) const;
 
   LocomotionParams params_;

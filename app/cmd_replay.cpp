@@ -1,9 +1,12 @@
 // handloco replay: a captured session through classifier, gesture filter,
 // smoothing, locomotion, comfort and, with --cloud, collision with the map.
 
+#include <algorithm>
+#include <initializer_list>
 #include <iostream>
 #include <map>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <string>
 
@@ -21,6 +24,23 @@
 namespace handloco::app {
 namespace {
 
+// The largest turn of the view, in degrees, from the first frame of a fist
+// (a run of translation frames) to a later frame of the same fist: what grab
+// the world (fist_mode translate_yaw) did, 0 for translate.
+double largest_fist_turn_deg(const std::vector<TrajectorySample>& samples) {
+  double largest = 0.0;
+  const TrajectorySample* onset = nullptr;
+  for (const TrajectorySample& s : samples) {
+    if (s.mode != Mode::Translation) {
+      onset = nullptr;
+      continue;
+    }
+    if (onset == nullptr) onset = &s;
+    largest = std::max(largest, s.view.orientation.angularDistance(onset->view.orientation));
+  }
+  return largest * 180.0 / std::numbers::pi;
+}
+
 // What the command line says; applied over the config file after parsing.
 struct ReplayFlags {
   ReplayOptions options;
@@ -29,6 +49,7 @@ struct ReplayFlags {
   std::optional<Direction> direction;
   std::optional<RotationFrame> rotation_frame;
   std::optional<RotationAxes> rotation_axes;
+  std::optional<FistMode> fist_mode;
   bool no_filter = false;
   bool no_smoothing = false;
   bool no_comfort = false;
@@ -39,6 +60,23 @@ struct ReplayFlags {
 #endif
 };
 
+
+// An option over an enum's values by their names (any case), shown as
+// "a|b (default: config, a)": the first value is the built-in default.
+template <typename Enum>
+void add_choice_option(CLI::App* cmd, const std::string& flag, std::optional<Enum>& target,
+                       std::initializer_list<Enum> values, std::string_view (*name_of)(Enum),
+                       const std::string& help) {
+  std::map<std::string, Enum> by_name;
+  std::string names;
+  for (Enum value : values) {
+    by_name.emplace(std::string(name_of(value)), value);
+    names += (names.empty() ? "" : "|") + std::string(name_of(value));
+  }
+  cmd->add_option(flag, target, help)
+      ->transform(CLI::CheckedTransformer(by_name, CLI::ignore_case))
+      ->option_text(names + " (default: config, " + std::string(name_of(*values.begin())) + ")");
+}
 }  // namespace
 
 void add_replay_command(CLI::App& app, Action& action) {
@@ -61,25 +99,20 @@ void add_replay_command(CLI::App& app, Action& action) {
                   "the locomotion hand: left, right, or either (the first to engage holds it)")
       ->check(CLI::IsMember({"left", "right", "either"}, CLI::ignore_case))
       ->option_text("left|right|either (default: config, right)");
-  const std::map<std::string, Direction> directions{{"viewpoint", Direction::ViewpointFollowsHand},
-                                                    {"world", Direction::WorldFollowsHand}};
-  cmd->add_option("--direction", flags->direction,
-                  "viewpoint: the view follows the hand (the reference); world: the world follows the hand")
-      ->transform(CLI::CheckedTransformer(directions, CLI::ignore_case))
-      ->option_text("viewpoint|world (default: config, viewpoint)");
-  const std::map<std::string, RotationFrame> frames{{"tracking", RotationFrame::Tracking},
-                                                    {"reference", RotationFrame::Reference}};
-  cmd->add_option("--rotation-frame", flags->rotation_frame,
-                  "tracking: the view turns as the hand turned in tracking space; reference: the "
-                  "paper's (q_w0^-1 q_wt) q_v0")
-      ->transform(CLI::CheckedTransformer(frames, CLI::ignore_case))
-      ->option_text("tracking|reference (default: config, tracking)");
-  const std::map<std::string, RotationAxes> axes{
-      {"full", RotationAxes::Full}, {"yaw", RotationAxes::Yaw}, {"yaw_pitch", RotationAxes::YawPitch}};
-  cmd->add_option("--rotation-axes", flags->rotation_axes,
-                  "full: the hand's whole 3-D turn (the reference); yaw: only about up; yaw_pitch: no roll")
-      ->transform(CLI::CheckedTransformer(axes, CLI::ignore_case))
-      ->option_text("full|yaw|yaw_pitch (default: config, full)");
+  add_choice_option(cmd, "--direction", flags->direction, {Direction::ViewpointFollowsHand, Direction::WorldFollowsHand},
+                    direction_name,
+                    "viewpoint: the view follows the hand (the reference); world: the world follows the hand");
+  add_choice_option(cmd, "--rotation-frame", flags->rotation_frame,
+                    {RotationFrame::Tracking, RotationFrame::Reference}, rotation_frame_name,
+                    "tracking: the view turns as the hand turned in tracking space; reference: the "
+                    "paper's (q_w0^-1 q_wt) q_v0");
+  add_choice_option(cmd, "--rotation-axes", flags->rotation_axes,
+                    {RotationAxes::Full, RotationAxes::Yaw, RotationAxes::YawPitch}, rotation_axes_name,
+                    "full: the hand's whole 3-D turn (the reference); yaw: only about up; yaw_pitch: no roll");
+  add_choice_option(cmd, "--fist-mode", flags->fist_mode, {FistMode::Translate, FistMode::TranslateYaw},
+                    fist_mode_name,
+                    "translate: the fist moves the view (the reference); translate_yaw: it also turns the view "
+                    "about up as the wrist yaws (grab the world)");
   cmd->add_flag("--no-filter", flags->no_filter,
                 "skip the gesture filter: the per-frame argmax decides the mode (the reference design)");
   cmd->add_flag("--no-smoothing", flags->no_smoothing, "skip the One Euro filter on the wrist");
@@ -117,6 +150,7 @@ void add_replay_command(CLI::App& app, Action& action) {
       if (flags->direction) o.pipeline.locomotion.direction = *flags->direction;
       if (flags->rotation_frame) o.pipeline.locomotion.rotation_frame = *flags->rotation_frame;
       if (flags->rotation_axes) o.pipeline.locomotion.rotation_axes = *flags->rotation_axes;
+      if (flags->fist_mode) o.pipeline.locomotion.fist_mode = *flags->fist_mode;
       if (flags->no_filter) o.pipeline.filter.enabled = false;
       if (flags->no_smoothing) o.pipeline.smoothing.enabled = false;
       if (flags->no_comfort) o.pipeline.comfort.enabled = false;
@@ -151,6 +185,10 @@ void add_replay_command(CLI::App& app, Action& action) {
       }
       if (o.salvage && summary["dropped_cut_short"].get<std::int64_t>() > 0) {
         std::cout << "replay: --salvage dropped the cut-short last line of " << o.capture.string() << '\n';
+      }
+      if (o.pipeline.locomotion.fist_mode == FistMode::TranslateYaw) {
+        std::cout << "replay: fist mode translate_yaw: the largest turn of one fist was "
+                  << largest_fist_turn_deg(read_trajectory(o.out_dir / "trajectory.csv")) << " deg\n";
       }
       if (flags->plot) {
         const auto samples = read_trajectory(o.out_dir / "trajectory.csv");

@@ -171,7 +171,7 @@ cli_case(config_check_unknown_key EXIT 1 STDERR "bad_key\\.json:3: comfort\\.max
 cli_case(config_check_out_of_range EXIT 1 STDERR "out_of_range\\.json:3: gesture_filter\\.dwell_ms: must be >= 0"
   ARGS config --check ${comfort}/out_of_range.json)
 cli_case(config_check_missing EXIT 1 STDERR "no_such\\.json: config file not found" ARGS config --check ${comfort}/no_such.json)
-cli_case(replay_help_stages EXIT 0 STDOUT "--config.*--hand.*either.*--rotation-axes.*--no-filter.*--no-smoothing.*--no-comfort"
+cli_case(replay_help_stages EXIT 0 STDOUT "--config.*--hand.*either.*--rotation-axes.*--fist-mode.*--no-filter.*--no-smoothing.*--no-comfort"
   ARGS replay --help)
 cli_case(replay_with_config EXIT 0 STDOUT "frames of the right hand" FILES <out>/config/summary.json
   ARGS replay --capture ${fixtures}/session.capture.csv --model ${fixtures}/model.json --out <out>/config
@@ -192,6 +192,19 @@ cli_case(replay_sequences_bare EXIT 0 STDOUT "frames of the right hand" FILES <o
 cli_case(replay_yaw_world EXIT 0 STDOUT "frames of the right hand" FILES <out>/yaw/summary.json
   ARGS replay --capture ${comfort}/dropout.capture.csv --model ${fixtures}/model.json --out <out>/yaw
   --rotation-axes yaw --direction world)
+# Grab the world (issue 14, item 4): the bundled demo with fist_mode translate_yaw. Its fists
+# barely yaw (the largest turn of one, onset to any later frame of it, is 6.3 deg; with translate
+# it is 0): at least 1 deg.
+cli_case(replay_fist_mode_translate_yaw EXIT 0
+  STDOUT "1350 frames of the right hand.*fist mode translate_yaw: the largest turn of one fist was [1-9][0-9.]* deg"
+  FILES <out>/grab/trajectory.csv <out>/grab/summary.json
+  ARGS replay --capture ${PROJECT_SOURCE_DIR}/assets/captures/demo.capture.csv
+       --model ${PROJECT_SOURCE_DIR}/assets/models/gesture-pose.json --out <out>/grab --fist-mode translate_yaw)
+cli_case(replay_bad_fist_mode EXIT 2 STDERR "--fist-mode" ARGS replay --capture ${fixtures}/session.capture.csv
+  --model ${fixtures}/model.json --out <out>/x --fist-mode spin)
+cli_case(config_check_bad_fist_mode EXIT 1
+  STDERR "bad_fist_mode\\.json:3: locomotion\\.fist_mode: must be one of \"translate\", \"translate_yaw\""
+  ARGS config --check ${comfort}/bad_fist_mode.json)
 # A positions-only source trains and evaluates under a feature set that needs no orientations.
 cli_case(train_position_set_on_positions_only EXIT 0 STDOUT "feature set position.*kept epoch"
   FILES <out>/model.json

@@ -9,6 +9,7 @@
 //     DIR/hand_built.json          the defaults with the filter set for the hand-built model (complete)
 //     DIR/bad_key.json             a config with a misspelt key on line 3
 //     DIR/out_of_range.json        a config with a negative dwell
+//     DIR/bad_fist_mode.json       a config with an unknown locomotion.fist_mode on line 3
 
 #include <cstdio>
 #include <filesystem>
@@ -107,5 +108,6 @@ int main(int argc, char** argv) {
     std::ofstream(dir / "slow.json") << "{\n  \"comfort\": {\"max_linear_speed_mps\": 0.5},\n  \"hand\": \"right\"\n}\n";
     std::ofstream(dir / "bad_key.json") << "{\n  \"comfort\": {\n    \"max_speed\": 1.0\n  }\n}\n";
     std::ofstream(dir / "out_of_range.json") << "{\n  \"gesture_filter\": {\n    \"dwell_ms\": -5\n  }\n}\n";
+    std::ofstream(dir / "bad_fist_mode.json") << "{\n  \"locomotion\": {\n    \"fist_mode\": \"spin\"\n  }\n}\n";
   });
 }

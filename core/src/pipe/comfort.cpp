@@ -10,6 +10,7 @@
 #include <string>
 
 #include "handloco/pipe/one_euro.hpp"
+#include "param_checks.hpp"
 
 namespace handloco {
 namespace {
@@ -36,20 +37,16 @@ Pose checked(const Pose& view) {
 }  // namespace
 
 void validate(const ComfortParams& p) {
-  const auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
+  using param_checks::positive;
   const auto fail = [](const std::string& what) { throw std::invalid_argument("comfort: " + what); };
   if (!positive(p.max_linear_speed_mps)) fail("max_linear_speed_mps must be > 0");
   if (!positive(p.max_linear_acceleration_mps2)) fail("max_linear_acceleration_mps2 must be > 0");
   if (!positive(p.max_angular_speed_dps)) fail("max_angular_speed_dps must be > 0");
   const VignetteParams& v = p.vignette;
-  if (!(std::isfinite(v.start_linear_speed_mps) && v.start_linear_speed_mps >= 0.0))
-    fail("vignette start_linear_speed_mps must be >= 0");
-  if (!(std::isfinite(v.full_linear_speed_mps) && v.full_linear_speed_mps > v.start_linear_speed_mps))
-    fail("vignette full_linear_speed_mps must be > start_linear_speed_mps");
-  if (!(std::isfinite(v.start_angular_speed_dps) && v.start_angular_speed_dps >= 0.0))
-    fail("vignette start_angular_speed_dps must be >= 0");
-  if (!(std::isfinite(v.full_angular_speed_dps) && v.full_angular_speed_dps > v.start_angular_speed_dps))
-    fail("vignette full_angular_speed_dps must be > start_angular_speed_dps");
+  param_checks::check_speed_ramp("vignette ", v.start_linear_speed_mps, "start_linear_speed_mps",
+                                 v.full_linear_speed_mps, "full_linear_speed_mps", fail);
+  param_checks::check_speed_ramp("vignette ", v.start_angular_speed_dps, "start_angular_speed_dps",
+                                 v.full_angular_speed_dps, "full_angular_speed_dps", fail);
 }
 
 double vignette_strength(const VignetteParams& p, double linear_speed_mps, double angular_speed_dps) {

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "handloco/pipe/one_euro.hpp"
+#include "param_checks.hpp"
 
 namespace handloco {
 namespace {
@@ -116,18 +117,14 @@ double speed_factor(double speed, double slow_speed, double fast_speed, double s
 }
 
 void validate(const LocomotionParams& p) {
-  const auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
-  const auto fail = [](const char* what) { throw std::invalid_argument(std::string("locomotion: ") + what); };
+  using param_checks::positive;
+  const auto fail = [](const std::string& what) { throw std::invalid_argument("locomotion: " + what); };
   if (!positive(p.translation_gain)) fail("translation_gain must be > 0");
   if (!positive(p.rotation_gain)) fail("rotation_gain must be > 0");
   const SpeedGainParams& s = p.speed_gain;
-  if (!(std::isfinite(s.slow_speed_mps) && s.slow_speed_mps >= 0.0)) fail("slow_speed_mps must be >= 0");
-  if (!(std::isfinite(s.fast_speed_mps) && s.fast_speed_mps > s.slow_speed_mps))
-    fail("fast_speed_mps must be > slow_speed_mps");
-  if (!(std::isfinite(s.slow_angular_speed_dps) && s.slow_angular_speed_dps >= 0.0))
-    fail("slow_angular_speed_dps must be >= 0");
-  if (!(std::isfinite(s.fast_angular_speed_dps) && s.fast_angular_speed_dps > s.slow_angular_speed_dps))
-    fail("fast_angular_speed_dps must be > slow_angular_speed_dps");
+  param_checks::check_speed_ramp("", s.slow_speed_mps, "slow_speed_mps", s.fast_speed_mps, "fast_speed_mps", fail);
+  param_checks::check_speed_ramp("", s.slow_angular_speed_dps, "slow_angular_speed_dps", s.fast_angular_speed_dps,
+                                 "fast_angular_speed_dps", fail);
   for (double f : {s.slow_factor, s.fast_factor, s.slow_angular_factor, s.fast_angular_factor}) {
     if (!positive(f)) fail("speed gain factors must be > 0");
   }

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "handloco/io/input_error.hpp"
+#include "param_checks.hpp"
 
 namespace handloco {
 namespace {
@@ -66,7 +67,7 @@ void validate(const PipelineParams& params) {
   validate(params.filter);
   validate(params.comfort);
   validate(params.collision);
-  const auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
+  using param_checks::positive;
   for (const OneEuroParams& p : {params.smoothing.position, params.smoothing.orientation}) {
     if (!positive(p.min_cutoff_hz) || !positive(p.derivative_cutoff_hz) || !(std::isfinite(p.beta) && p.beta >= 0.0)) {
       throw std::invalid_argument("smoothing: cutoffs must be > 0 and beta >= 0");

@@ -17,7 +17,7 @@
 #include "handloco/replay/replay.hpp"
 #include "handloco/replay/trajectory_plot.hpp"
 #ifdef HANDLOCO_HAS_RENDER
-#include "replay_map.hpp"
+#include "collision_map.hpp"
 #include "replay_render.hpp"
 #endif
 
@@ -162,9 +162,7 @@ void add_replay_command(CLI::App& app, Action& action) {
         const CollisionMap map = load_collision_map(flags->cloud);
         o.collision_map = map.index;
         flags->render.cloud = flags->cloud;
-        std::cout << "replay: map " << flags->cloud.string() << ": " << map.index->size() << " points, indexed in "
-                  << map.build_s << " s" << (o.pipeline.collision.enabled ? "" : " (locomotion.collision off)")
-                  << '\n';
+        std::cout << "replay: " << describe(map, flags->cloud, o.pipeline.collision.enabled) << '\n';
       }
       // Set up (ffmpeg, cloud, Vulkan) before the replay, so a missing piece fails fast.
       std::optional<ReplayRender> render;

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 
+#include "collision_map.hpp"
 #include "command.hpp"
 #include "handloco/pipe/config.hpp"
 #include "handloco/pipe/model_file.hpp"
@@ -30,8 +31,10 @@ void add_xr_command(CLI::App& app, Action& action) {
   cmd->add_flag("--headless", options->headless,
                 "no graphics (XR_MND_headless): the pipe and its outputs only, nothing drawn");
   options->cloud = "assets/scenes/warehouse.ply";
-  cmd->add_option("--cloud", options->cloud, "the scene drawn around the operator (PLY or PCD)")
-      ->option_text("FILE (default: assets/scenes/warehouse.ply)");
+  auto* cloud = cmd->add_option("--cloud", options->cloud,
+                                "the scene drawn around the operator (PLY or PCD); given, also the map the eye "
+                                "collides with and is tethered to (locomotion.collision; headless too)")
+                    ->option_text("FILE (default: assets/scenes/warehouse.ply, drawn only)");
   cmd->add_option("--voxel", options->voxel_m, "voxel-downsample the cloud first (metres), for speed")
       ->check(CLI::PositiveNumber)
       ->option_text("M");
@@ -53,13 +56,20 @@ void add_xr_command(CLI::App& app, Action& action) {
   cmd->add_flag("--no-edl", *no_edl, "no eye-dome lighting");
   cmd->add_flag("--vk-validation", options->vk_validation,
                 "VK_LAYER_KHRONOS_validation on (Debian: vulkan-validationlayers); any message makes the exit code 1");
-  cmd->callback([&action, options, config, no_edl, label_hand] {
+  cmd->callback([&action, options, config, no_edl, label_hand, cloud] {
+    const bool map_given = cloud->count() > 0 && !options->cloud.empty();  // --cloud "": an empty world
+    const std::filesystem::path map = options->cloud;
     options->edl = !*no_edl;
     options->label_hand = *label_hand == "left" ? Hand::Left : Hand::Right;
     if (options->headless) options->cloud.clear();  // nothing is drawn
-    action = [options, config] {
+    action = [options, config, map_given, map] {
       options->pipeline = config->empty() ? default_config() : load_config(*config);
       const GestureModel model = load_model(options->model);
+      if (map_given) {
+        const CollisionMap collision = load_collision_map(map);
+        options->collision_map = collision.index;
+        std::cout << "xr: " << describe(collision, map, options->pipeline.collision.enabled) << '\n';
+      }
       const xr::XrAppResult result = xr::run_xr_app(model, *options);
       std::cout << "xr: " << result.frames << " frames from '" << result.runtime << "' -> "
                 << (options->out_dir / "trajectory.csv").string() << '\n';

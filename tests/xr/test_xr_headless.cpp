@@ -4,14 +4,17 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "core/wall_map.hpp"
 #include "handloco/io/capture_reader.hpp"
 #include "handloco/learn/label_schedule.hpp"
 #include "xr_app_support.hpp"
@@ -32,6 +35,15 @@ void expect_exit_1_saying(const std::string& name, const Env& env, const std::st
   EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
 }
 
+// The smallest view z (the most forward, OpenXR: -Z) of a trajectory.csv.
+double most_forward_z(const fs::path& trajectory) {
+  double z = std::numeric_limits<double>::infinity();
+  for (const auto& row : read_csv(trajectory)) {
+    if (!row[9].empty()) z = std::min(z, std::stod(row[9]));  // view_pz
+  }
+  return z;
+}
+
 }  // namespace
 
 TEST(XrHeadless, TrajectoryEqualsReplayAtTheCapturesRate) {
@@ -43,6 +55,40 @@ TEST(XrHeadless, TrajectoryEqualsReplayAtTheCapturesRate) {
   // synth starts at t = 0; XrTime must be positive, so the runtime starts it at 1 s.
   expect_same_trajectory(work_dir() / "same_as_replay/out/trajectory.csv", replay("same_as_replay", capture),
                          1'000'000'000);
+}
+
+TEST(XrHeadless, AGivenCloudIsTheCollisionMapAsInReplay) {
+  // The wall across the demo's way (tests/core/wall_map.hpp, z = -0.6 m) and a 5x
+  // translation gain: without the map the view goes through the wall; with it, xr
+  // stops in front of it exactly as replay does.
+  const fs::path inputs = work_dir() / "collision_inputs";
+  fs::create_directories(inputs);
+  {
+    const auto points = handloco::test::wall_map_points();
+    std::ofstream ply(inputs / "wall.ply");
+    ply << "ply\nformat ascii 1.0\nelement vertex " << points.size()
+        << "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
+    for (const auto& p : points) ply << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+    std::ofstream(inputs / "gain5.json") << R"({"locomotion": {"translation_gain": 5}})" << '\n';
+  }
+  Env env = xr_env(kDemo);
+  env["HANDLOCO_REPLAY_RATE"] = "45";
+  const std::vector<std::string> gain = {"--config", (inputs / "gain5.json").string()};
+  std::vector<std::string> walled = gain;
+  walled.insert(walled.end(), {"--cloud", (inputs / "wall.ply").string()});
+
+  const RunResult free_run = run_xr("collision_free", env, gain);
+  ASSERT_EQ(free_run.exit_code, 0) << free_run.err;
+  EXPECT_LT(most_forward_z(work_dir() / "collision_free/out/trajectory.csv"), handloco::test::kWallZ);
+
+  const RunResult r = run_xr("collision", env, walled);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_validated_clean(r);
+  EXPECT_NE(r.out.find("xr: map "), std::string::npos) << r.out;
+  const fs::path trajectory = work_dir() / "collision/out/trajectory.csv";
+  // The eye (0.25 m about the head) stays out of the wall; the view's origin is near the head.
+  EXPECT_GT(most_forward_z(trajectory), handloco::test::kWallZ + 0.15);
+  expect_same_trajectory(trajectory, replay("collision", kDemo, walled), 1'000'000'000);
 }
 
 TEST(XrHeadless, SessionLifecycleEndsCleanlyAtEndOfCapture) {

@@ -62,10 +62,12 @@ inline RunResult run_xr(const std::string& name, const Env& env, const std::vect
   return run(argv, env, dir.string());
 }
 
-inline fs::path replay(const std::string& name, const std::string& capture) {
+// `handloco replay` of the same capture (with `extra` arguments), the reference for xr's trajectory.
+inline fs::path replay(const std::string& name, const std::string& capture, const std::vector<std::string>& extra = {}) {
   const fs::path dir = work_dir() / name / "replay";
-  const RunResult r =
-      run({kHandloco, "replay", "--capture", capture, "--model", kModel, "--out", dir.string()}, {}, dir.string());
+  std::vector<std::string> argv = {kHandloco, "replay", "--capture", capture, "--model", kModel, "--out", dir.string()};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  const RunResult r = run(argv, {}, dir.string());
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return dir / "trajectory.csv";
 }

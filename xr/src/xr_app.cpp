@@ -133,7 +133,7 @@ struct GuidedRecording {
 }  // namespace
 
 XrAppResult run_xr_app(const GestureModel& model, const XrAppOptions& options) {
-  Pipeline pipeline(model, options.model.string(), options.pipeline);
+  Pipeline pipeline(model, options.model.string(), options.pipeline, Pose{}, options.collision_map);
   std::error_code error;
   std::filesystem::create_directories(options.out_dir, error);
   if (error) throw InputError(options.out_dir.string(), 0, "cannot create output directory: " + error.message());

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include "handloco/learn/label_schedule.hpp"
@@ -22,6 +23,9 @@ struct XrAppOptions {
   std::filesystem::path record;  // empty: no recording; else a capture CSV v1 of both hands + head
   bool headless = false;         // XR_MND_headless: no graphics, nothing shown (the pipe and outputs only)
   PipelineParams pipeline;       // config over default_config()
+  // The map the eye collides with (pipeline.collision); null: none. `handloco xr` sets it
+  // from an explicit --cloud, headless too.
+  std::shared_ptr<const PointIndex> collision_map;
   // Graphics sessions (XR_KHR_vulkan_enable2): the scene and how it is drawn.
   std::filesystem::path cloud;   // PLY or PCD; empty: an empty world (the hands and the vignette only)
   float voxel_m = 0.0f;          // > 0: voxel-downsample the cloud first

@@ -1,13 +1,15 @@
 #pragma once
-// `handloco replay --cloud F`: the map the eye collides with and is tethered to
-// (core's collision.hpp), loaded with render/'s cloud loader (so only in a
-// build with render/; core takes points and never sees a file format).
-// Included by cmd_replay.cpp only with HANDLOCO_HAS_RENDER.
+// `handloco replay --cloud F` and `handloco xr --cloud F`: the map the eye
+// collides with and is tethered to (core's collision.hpp), loaded with
+// render/'s cloud loader (so only in a build with render/; core takes points
+// and never sees a file format). Included by cmd_replay.cpp only with
+// HANDLOCO_HAS_RENDER, and by cmd_xr.cpp (xr/ needs render/).
 
 #include <chrono>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "handloco/io/input_error.hpp"
@@ -34,6 +36,12 @@ inline CollisionMap load_collision_map(const std::filesystem::path& path) {
   map.index = std::make_shared<const PointIndex>(std::move(points));
   map.build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return map;
+}
+
+// The log line for a loaded map: "map F: N points, indexed in S s" (and whether collision is off).
+inline std::string describe(const CollisionMap& map, const std::filesystem::path& path, bool collision_enabled) {
+  return "map " + path.string() + ": " + std::to_string(map.index->size()) + " points, indexed in " +
+         std::to_string(map.build_s) + " s" + (collision_enabled ? "" : " (locomotion.collision off)");
 }
 
 }  // namespace handloco::app

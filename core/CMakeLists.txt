@@ -15,6 +15,8 @@ add_library(handloco_core
   src/pipe/comfort.cpp
   src/pipe/point_index.cpp
   src/pipe/collision.cpp
+  src/pipe/orbit.cpp
+  src/pipe/home.cpp
   src/pipe/pipeline.cpp
   src/pipe/model_file.cpp
   src/pipe/config.cpp
@@ -61,6 +63,7 @@ add_library(handloco_core
   src/synth/output.cpp
   src/synth/frames.cpp
   src/synth/sequence.cpp
+  src/synth/script.cpp
   src/synth/demo.cpp
   src/synth/realism.cpp
 )

@@ -24,14 +24,15 @@ endfunction()
 # The core suite: tests/core/test_NAME.cpp, one executable test_NAME each, by stage.
 set(core_tests
   capture layouts label_schedule model_file import_common import_mediapipe import_handywork  # hand, io, import
-  locomotion pipeline replay_hook gesture_filter one_euro comfort collision config            # pipe
+  locomotion pipeline replay_hook gesture_filter one_euro comfort collision home config       # pipe
   locomotion_properties plot trajectory_plot gesture_metrics metrics trainer                   # replay, learn
+  replay_metrics                                                                               # replay: summary.json
   synth_calibration synth_kinematics synth_gestures synth_sequence synth_features synth_realism) # synth
 foreach(name IN LISTS core_tests)
   handloco_test(test_${name} core/test_${name}.cpp)
 endforeach()
 # Those that also check "no allocation per frame" (support/allocation_counter.hpp).
-foreach(name IN ITEMS features position_features mlp point_index)
+foreach(name IN ITEMS features position_features mlp point_index orbit)
   handloco_test(test_${name} core/test_${name}.cpp support/allocation_counter.cpp)
 endforeach()
 handloco_test(test_fuzz_regressions fuzz/test_fuzz_regressions.cpp fuzz/fuzz_core_entries.cpp fuzz/fuzz_scratch_file.cpp)
@@ -41,4 +42,8 @@ add_subdirectory(cli)
 add_subdirectory(structure)
 if(HANDLOCO_WITH_RENDER)
   add_subdirectory(render)
+endif()
+# Debian's ROS 1 end to end (roscore, pointcloud_to_pcd): only where it is installed (scripts/setup --ros).
+if(HANDLOCO_WITH_ROS)
+  add_subdirectory(ros)
 endif()

@@ -243,6 +243,26 @@ TEST(CollisionPipe, BlockedMotionIsDroppedSoBackingOffMovesTheViewAtOnce) {
   EXPECT_NEAR(views.back().position.z() - at_wall, 5.0 * 0.04, 1e-6);
 }
 
+TEST(CollisionPipe, AMapSetMidSessionActsFromTheNextStep) {
+  // The live map: no map for the first 20 frames of a fist pushing forward, then the wall.
+  std::vector<Eigen::Vector3f> points;
+  add_plane(points, {-2, 0, -1.2}, {4, 0, 0}, {0, 3, 0}, 0.02);
+  Pipeline pipeline(test::hand_built_model(), "hand-built", gained(5.0, {}));
+  const Pose head = at({0.0, 1.6, 0.0});
+  double nearest = 0.0;
+  for (int i = 0; i < 80; ++i) {
+    if (i == 20) pipeline.set_map(map_of(points));
+    const Pose wrist = at({0.1, 1.2, -0.3 - 0.005 * i});
+    const StepResult& s = pipeline.step(test::stick_hand(test::StickPose::Fist, wrist, i * test::kFrameNs), &head);
+    EXPECT_EQ(s.clearance_m.has_value(), i >= 20) << i;
+    nearest = std::min(nearest, eye_in_world(s.view, &head).z());
+  }
+  EXPECT_NEAR(nearest, -1.2 + kRadius, 1e-3);  // 80 frames at gain 5 would carry it 2 m: stopped at the wall
+  pipeline.set_map(nullptr);
+  EXPECT_FALSE(pipeline.step(test::stick_hand(test::StickPose::Fist, at({0.1, 1.2, -0.7}), 80 * test::kFrameNs), &head)
+                   .clearance_m);
+}
+
 // The acceptance test: the bundled demo, translation gain 5, a wall 0.6 m in front of the start view.
 TEST(CollisionPipe, DemoWithFiveTimesTheGainStopsInFrontOfTheWallAndPassesItWithoutTheMap) {
   const std::filesystem::path assets = std::filesystem::path(HANDLOCO_SOURCE_DIR) / "assets";

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/test_hands.hpp"
 #include "handloco/io/input_error.hpp"
 #include "support/test_output.hpp"
 
@@ -52,8 +53,14 @@ TEST(Config, PrintedDefaultsNameEveryParameter) {
   EXPECT_EQ(j["format"], "handloco-config/1");
   EXPECT_EQ(j["gesture_filter"].size(), 7u);
   EXPECT_EQ(j["smoothing"]["position"].size(), 3u);
-  EXPECT_EQ(j["locomotion"].size(), 10u);
+  EXPECT_EQ(j["locomotion"].size(), 13u);
   EXPECT_EQ(j["locomotion"]["fist_mode"], "translate");  // the reference
+  EXPECT_EQ(j["locomotion"]["rotation_pivot"], "head");  // the reference
+  EXPECT_EQ(j["locomotion"]["orbit"], nlohmann::json::parse(R"({"cone_half_angle_deg": 5.0, "max_range_m": 10.0})"));
+  EXPECT_EQ(j["locomotion"]["home"],
+            nlohmann::json::parse(R"({"enabled": true, "max_fist_ms": 400.0, "window_ms": 800.0,
+                                      "max_wrist_travel_m": 0.03, "glide_ms": 1000.0,
+                                      "min_median_fist_probability": 0.9, "view": null})"));
   EXPECT_EQ(j["locomotion"]["collision"], nlohmann::json::parse(R"({"enabled": true, "radius_m": 0.25, "margin_m": 1.0})"));
   EXPECT_EQ(j["locomotion"]["speed_gain"].size(), 9u);
   EXPECT_EQ(j["comfort"].size(), 6u);
@@ -67,6 +74,8 @@ TEST(Config, NonDefaultValuesRoundTrip) {
   p.locomotion.rotation_frame = RotationFrame::Reference;
   p.locomotion.rotation_axes = RotationAxes::YawPitch;
   p.locomotion.fist_mode = FistMode::TranslateYaw;
+  p.orbit = {RotationPivot::Pointed, 3.5, 7.0};
+  p.home = {false, 300.0, 700.0, 0.02, 1500.0, 0.8, test::pose_at({1.5, 0.0, -2.0}, Eigen::Quaterniond(0, 0, 1, 0))};
   p.locomotion.translation_gain = 2.5;
   p.locomotion.speed_gain.enabled = true;
   p.locomotion.level_horizon = true;
@@ -119,6 +128,16 @@ TEST(Config, OutOfRangeAndWrongTypeAreErrors) {
       {R"({"locomotion": {"rotation_axes": "roll"}})",
        "locomotion.rotation_axes: must be one of \"full\", \"yaw\", \"yaw_pitch\""},
       {R"({"hand": "both"})", "hand: must be one of \"left\", \"right\", \"either\""},
+      {R"({"locomotion": {"rotation_pivot": "target"}})",
+       "locomotion.rotation_pivot: must be one of \"head\", \"pointed\""},
+      {R"({"locomotion": {"orbit": {"cone_half_angle_deg": 60}}})",
+       "locomotion.orbit.cone_half_angle_deg: must be > 0 and <= 45, got 60"},
+      {R"({"locomotion": {"home": {"max_fist_ms": 0}}})", "locomotion.home.max_fist_ms: must be > 0"},
+      {R"({"locomotion": {"home": {"enable": false}}})", "locomotion.home.enable: unknown key"},
+      {R"({"locomotion": {"home": {"view": {"position": [1, 2]}}}})",
+       "locomotion.home.view.position: must be an array of 3 numbers, got [1,2]"},
+      {R"({"locomotion": {"home": {"view": {"orientation": [0, 0, 0, 0]}}}})",
+       "locomotion.home.view.orientation: must be a rotation quaternion"},
       {R"({"locomotion": {"speed_gain": {"slow_speed_mps": 0.6}}})",
        "locomotion.speed_gain.fast_speed_mps: must be > slow_speed_mps (0.6)"},
       {R"({"comfort": {"vignette": {"start_angular_speed_dps": 90}}})",

@@ -218,6 +218,22 @@ TEST(LineChart, SkipsNonFinitePointsAndRejectsBadInput) {
   EXPECT_NO_THROW(plot::render_line_chart(empty));
 }
 
+TEST(LineChart, APointsSeriesIsDotsWithoutALine) {
+  plot::LineChart chart;
+  const Rgb dot_color{0, 160, 0};
+  plot::Series dots("", {1, 5, 9}, {0.5, 0.5, 0.5}, dot_color, 2);  // unnamed: no legend swatch
+  dots.points = true;
+  chart.series = {dots};
+  chart.x_min = 0;
+  chart.x_max = 10;
+  chart.y_min = 0;
+  chart.y_max = 1;
+  // Three squares of (thickness + 2)^2 pixels, well inside the plot, and nothing between them.
+  EXPECT_EQ(count(plot::render_line_chart(chart), dot_color), 3u * 4 * 4);
+  chart.series.front().points = false;
+  EXPECT_GT(count(plot::render_line_chart(chart), dot_color), 200u);  // the same data as a line
+}
+
 TEST(ConfusionPlot, ShadesBySharePerTrueClass) {
   const std::vector<std::vector<std::int64_t>> confusion{{9, 1, 0}, {0, 10, 0}, {2, 2, 16}};
   const RgbImage image = plot::render_confusion_matrix(confusion, {"fist", "pointing", "unknown"}, "test");

@@ -276,6 +276,13 @@ RgbImage render_line_chart(const LineChart& chart) {
   for (std::size_t i = 0; i < chart.series.size(); ++i) {
     const Series& series = chart.series[i];
     const Rgb color = series.color.value_or(palette(i));
+    if (series.points) {
+      for (std::size_t k = 0; k < series.x.size(); ++k) {
+        if (!std::isfinite(series.x[k]) || !std::isfinite(series.y[k])) continue;
+        stamp(image, to_pixel(px(series.x[k])), to_pixel(py(series.y[k])), series.thickness + 2, color, plot);
+      }
+      continue;
+    }
     for (std::size_t k = 0; k + 1 < series.x.size(); ++k) {
       draw_line(image, px(series.x[k]), py(series.y[k]), px(series.x[k + 1]), py(series.y[k + 1]), color,
                 series.thickness, plot);

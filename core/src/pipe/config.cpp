@@ -3,6 +3,7 @@
 #include "handloco/pipe/config.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -106,6 +107,23 @@ class Reader {
     out = *value;
   }
 
+  // An array of exactly out.size() finite numbers, each within +-limit.
+  template <std::size_t N>
+  void numbers(const json& parent, const std::vector<std::string>& path, std::string_view key,
+               std::array<double, N>& out, double limit) const {
+    const json* j = find(parent, key);
+    if (j == nullptr) return;
+    const std::string want = "must be an array of " + std::to_string(N) + " numbers, got ";
+    if (!j->is_array() || j->size() != N) fail(with(path, key), want + j->dump());
+    for (std::size_t i = 0; i < N; ++i) {
+      const json& x = (*j)[i];
+      if (!x.is_number() || !std::isfinite(x.get<double>()) || std::abs(x.get<double>()) > limit) {
+        fail(with(path, key), want + j->dump());
+      }
+      out[i] = x.get<double>();
+    }
+  }
+
   static std::vector<std::string> with(std::vector<std::string> path, std::string_view key) {
     path.emplace_back(key);
     return path;
@@ -163,6 +181,9 @@ PipelineParams default_config() {
 
   // locomotion: the reference design's mapping, pivoting about the head.
   p.locomotion.pivot_about_head = true;
+  // Home: two short still fists (home.hpp); measured never to fire on the
+  // synthesizer's random sessions or the demo (docs/locomotion.md).
+  p.home.enabled = true;
 
   p.comfort.enabled = true;
   p.comfort.max_linear_speed_mps = 1.4;
@@ -222,6 +243,23 @@ nlohmann::ordered_json config_to_json(const PipelineParams& p) {
   collision["radius_m"] = p.collision.radius_m;
   collision["margin_m"] = p.collision.margin_m;
   loco["collision"] = collision;
+  loco["rotation_pivot"] = std::string(rotation_pivot_name(p.orbit.pivot));
+  loco["orbit"] = ordered{{"cone_half_angle_deg", p.orbit.cone_half_angle_deg}, {"max_range_m", p.orbit.max_range_m}};
+  const HomeParams& h = p.home;
+  ordered home{{"enabled", h.enabled},
+               {"max_fist_ms", h.max_fist_ms},
+               {"window_ms", h.window_ms},
+               {"max_wrist_travel_m", h.max_wrist_travel_m},
+               {"glide_ms", h.glide_ms},
+               {"min_median_fist_probability", h.min_median_fist_probability}};
+  if (p.home.view) {
+    const Pose& v = *p.home.view;
+    home["view"] = ordered{{"position", {v.position.x(), v.position.y(), v.position.z()}},
+                           {"orientation", {v.orientation.x(), v.orientation.y(), v.orientation.z(), v.orientation.w()}}};
+  } else {
+    home["view"] = nullptr;  // the start view
+  }
+  loco["home"] = home;
   j["locomotion"] = loco;
 
   const ComfortParams& c = p.comfort;
@@ -294,7 +332,9 @@ PipelineParams parse_config(const json& doc, const std::string& source_name, std
     const std::vector<std::string> at{"locomotion"};
     LocomotionParams& lp = p.locomotion;
     r.object(*l, at, {"direction", "rotation_frame", "rotation_axes", "fist_mode", "translation_gain", "rotation_gain",
-                      "speed_gain", "pivot_about_head", "level_horizon", "collision"});
+                      "speed_gain", "pivot_about_head", "level_horizon", "collision", "rotation_pivot", "orbit",
+                      "home"});
+    r.name(*l, at, "rotation_pivot", p.orbit.pivot, rotation_pivot_from_name, "\"head\", \"pointed\"");
     r.name(*l, at, "direction", lp.direction, direction_from_name, "\"viewpoint\", \"world\"");
     r.name(*l, at, "rotation_frame", lp.rotation_frame, rotation_frame_from_name, "\"tracking\", \"reference\"");
     r.name(*l, at, "rotation_axes", lp.rotation_axes, rotation_axes_from_name, "\"full\", \"yaw\", \"yaw_pitch\"");
@@ -325,6 +365,40 @@ PipelineParams parse_config(const json& doc, const std::string& source_name, std
       r.boolean(*c, cat, "enabled", p.collision.enabled);
       r.number(*c, cat, "radius_m", p.collision.radius_m, 0.0, 10.0, true);
       r.number(*c, cat, "margin_m", p.collision.margin_m, 0.0, 1000.0);
+    }
+    if (const json* o = Reader::find(*l, "orbit")) {
+      const std::vector<std::string> oat{"locomotion", "orbit"};
+      r.object(*o, oat, {"cone_half_angle_deg", "max_range_m"});
+      r.number(*o, oat, "cone_half_angle_deg", p.orbit.cone_half_angle_deg, 0.0, 45.0, true);
+      r.number(*o, oat, "max_range_m", p.orbit.max_range_m, 0.0, 1000.0, true);
+    }
+    if (const json* h = Reader::find(*l, "home")) {
+      const std::vector<std::string> hat{"locomotion", "home"};
+      r.object(*h, hat,
+               {"enabled", "max_fist_ms", "window_ms", "max_wrist_travel_m", "glide_ms", "min_median_fist_probability",
+                "view"});
+      if (const json* v = Reader::find(*h, "view"); v != nullptr && !v->is_null()) {
+        const std::vector<std::string> vat{"locomotion", "home", "view"};
+        r.object(*v, vat, {"position", "orientation"});
+        std::array<double, 3> position{0.0, 0.0, 0.0};
+        std::array<double, 4> orientation{0.0, 0.0, 0.0, 1.0};
+        r.numbers(*v, vat, "position", position, 1e6);
+        r.numbers(*v, vat, "orientation", orientation, 1e6);
+        const double norm = std::hypot(orientation[0], orientation[1], orientation[2]) + std::abs(orientation[3]);
+        if (!(norm > 1e-6)) r.fail(Reader::with(vat, "orientation"), "must be a rotation quaternion [x, y, z, w], not zero");
+        Pose view;
+        view.position = Eigen::Vector3d(position[0], position[1], position[2]);
+        view.orientation = Eigen::Quaterniond(orientation[3], orientation[0], orientation[1], orientation[2]).normalized();
+        p.home.view = view;
+      } else if (v != nullptr) {
+        p.home.view.reset();
+      }
+      r.boolean(*h, hat, "enabled", p.home.enabled);
+      r.number(*h, hat, "max_fist_ms", p.home.max_fist_ms, 0.0, 10'000.0, true);
+      r.number(*h, hat, "window_ms", p.home.window_ms, 0.0, 10'000.0, true);
+      r.number(*h, hat, "max_wrist_travel_m", p.home.max_wrist_travel_m, 0.0, 1.0, true);
+      r.number(*h, hat, "glide_ms", p.home.glide_ms, 0.0, 60'000.0, true);
+      r.number(*h, hat, "min_median_fist_probability", p.home.min_median_fist_probability, 0.0, 1.0, true);
     }
     const SpeedGainParams& sg = lp.speed_gain;
     if (sg.fast_speed_mps <= sg.slow_speed_mps) {

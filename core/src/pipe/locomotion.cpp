@@ -168,16 +168,16 @@ void LocomotionController::reanchor(const Pose& wrist_in_tracking, const Pose* h
     return;
   }
   // No head now: keep the pivot and right axis of the last onset.
-  const bool had_head = has_head0_;
-  const Eigen::Vector3d pivot = head0_;
+  const bool had_pivot = has_pivot0_;
+  const Eigen::Vector3d pivot = pivot0_;
   const Eigen::Vector3d right = right0_;
   anchor(*w, nullptr);
-  has_head0_ = had_head;
-  head0_ = pivot;
+  has_pivot0_ = had_pivot;
+  pivot0_ = pivot;
   right0_ = right;
 }
 
-void LocomotionController::anchor(const Pose& wrist, const Pose* head) {
+void LocomotionController::anchor(const Pose& wrist, const Pose* head, const Eigen::Vector3d* pivot) {
   wrist0_ = wrist;
   view0_ = view_;
   anchor_pending_ = false;
@@ -187,8 +187,8 @@ void LocomotionController::anchor(const Pose& wrist, const Pose* head) {
   shaped_turn_.setIdentity();
   translation_factor_ = params_.speed_gain.slow_factor;
   rotation_factor_ = params_.speed_gain.slow_angular_factor;
-  has_head0_ = head != nullptr;
-  head0_ = head ? head->position : Eigen::Vector3d::Zero();
+  has_pivot0_ = head != nullptr;
+  pivot0_ = head ? head->position : Eigen::Vector3d::Zero();
   right0_ = Eigen::Vector3d::UnitX();
   if (head) {
     // The head's right axis, flattened onto the floor; if the head is rolled
@@ -201,6 +201,10 @@ void LocomotionController::anchor(const Pose& wrist, const Pose* head) {
       right = forward.cross(Eigen::Vector3d::UnitY());
     }
     if (right.norm() >= 1e-6) right0_ = right.normalized();
+  }
+  if (pivot != nullptr && pivot->allFinite()) {
+    has_pivot0_ = true;
+    pivot0_ = *pivot;
   }
 }
 
@@ -226,7 +230,7 @@ const Pose& LocomotionController::update(const LocomotionInput& input) {
     // view (rather than evaluating the equation at Δ = 0, which for rotation
     // is only identity up to rounding) makes the switch exactly jump-free.
     mode_ = input.mode;
-    anchor(*wrist, head_or_null);
+    anchor(*wrist, head_or_null, input.pivot);
     return view_;
   }
 
@@ -360,8 +364,8 @@ Eigen::Vector3d LocomotionController::pivoted(const Eigen::Quaterniond& q_v, con
   // `carried` is where the view would be without the turn (P_v0 in rotation,
   // the translated position in grab-the-world); the head's world position
   // there, carried + R(q_v0) h0, is kept fixed while the view turns to q_v.
-  if (!has_head0_) return carried;
-  return carried + view0_.orientation * head0_ - q_v * head0_;
+  if (!has_pivot0_) return carried;
+  return carried + view0_.orientation * pivot0_ - q_v * pivot0_;
 }
 
 Eigen::Quaterniond LocomotionController::levelled(const Eigen::Quaterniond& q_v) const {

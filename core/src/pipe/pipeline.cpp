@@ -67,6 +67,8 @@ void validate(const PipelineParams& params) {
   validate(params.filter);
   validate(params.comfort);
   validate(params.collision);
+  validate(params.orbit);
+  validate(params.home);
   using param_checks::positive;
   for (const OneEuroParams& p : {params.smoothing.position, params.smoothing.orientation}) {
     if (!positive(p.min_cutoff_hz) || !positive(p.derivative_cutoff_hz) || !(std::isfinite(p.beta) && p.beta >= 0.0)) {
@@ -95,7 +97,7 @@ const PipelineParams& validated(const PipelineParams& params) {
 }  // namespace
 
 Pipeline::Pipeline(GestureModel model, const std::string& model_name, PipelineParams params,
-                   Pose initial_view, std::shared_ptr<const PointIndex> collision_map)
+                   Pose initial_view, std::shared_ptr<const PointIndex> map)
     : model_(std::move(model)),
       classes_(GestureClasses::of(model_, model_name)),
       features_(model_.feature_set),
@@ -105,10 +107,43 @@ Pipeline::Pipeline(GestureModel model, const std::string& model_name, PipelinePa
       locomotion_(params_.locomotion, initial_view),
       smoother_(params_.smoothing),
       comfort_(params_.comfort, locomotion_.view()),
+      map_(std::move(map)),
+      home_gesture_(params_.home),
+      home_view_(locomotion_.view()),
       feature_buffer_(features_.width()),
       probability_buffer_(model_.classes.size()) {
-  if (collision_map && params_.collision.enabled) collision_.emplace(params_.collision, std::move(collision_map));
+  if (map_ && params_.collision.enabled) collision_.emplace(params_.collision, map_);
+  if (params_.home.view) set_home(*params_.home.view);
   result_.view = locomotion_.view();
+}
+
+void Pipeline::set_map(std::shared_ptr<const PointIndex> map) {
+  map_ = std::move(map);
+  collision_.reset();
+  if (map_ && params_.collision.enabled) collision_.emplace(params_.collision, map_);
+  // An orbit under way keeps its target: the point is where it was in the world,
+  // and the next pointing picks in the new map.
+}
+
+void Pipeline::set_home(const Pose& view) {
+  // The controller's own check and normalisation, so a home is as usable as a start view.
+  home_view_ = LocomotionController(params_.locomotion, view).view();
+}
+
+void Pipeline::pick_orbit_target(const HandFrame* frame, Mode requested, bool gated) {
+  // A gated frame (a tracking glitch the filter resumes from) neither ends the
+  // engagement nor starts a new one: the target holds through it.
+  if (gated) return;
+  const bool new_pointing = requested == Mode::Rotation && previous_requested_ != Mode::Rotation;
+  previous_requested_ = requested;
+  if (requested != Mode::Rotation) orbit_target_.reset();
+  if (!new_pointing || params_.orbit.pivot != RotationPivot::Pointed || !map_ || frame == nullptr) return;
+  const std::optional<Ray> ray = pointing_ray(*frame);
+  if (!ray) return;
+  // Aimed in the world the operator sees: through the view shown last frame.
+  const Pose& v = result_.view;
+  orbit_target_ = pick_target(*map_, Ray{v.position + v.orientation * ray->origin, v.orientation * ray->direction},
+                              params_.orbit);
 }
 
 void Pipeline::classify(const HandInput& input, Hand hand, std::int64_t t_ns) {
@@ -255,35 +290,70 @@ void Pipeline::drive(Hand hand, const HandFrame* frame, const Pose* head_in, std
   std::optional<Pose> head;
   if (head_in != nullptr) head = usable(*head_in);
   const Pose* head_or_null = head ? &*head : nullptr;
-  const Eigen::Vector3d pivot =
+  Eigen::Vector3d pivot =
       head && params_.locomotion.pivot_about_head ? head->position : Eigen::Vector3d::Zero();
-
-  // Smooth the wrist only while a mode uses it, from a fresh start at every onset.
-  LocomotionInput in;
-  in.mode = requested;
-  in.head = head_or_null;
-  in.dt_s = dt_s;
-  in.reanchor = reanchor;
-  in.wrist.position.setConstant(std::numeric_limits<double>::quiet_NaN());  // no frame: unusable
   const std::optional<Pose> wrist = frame != nullptr ? usable(wrist_pose(*frame)) : std::nullopt;
-  if (wrist) {
-    if (requested != Mode::Fixed && params_.smoothing.enabled) {
-      if (reanchor || locomotion_.onset_pending(requested)) smoother_.reset();
-      in.wrist = smoother_.filter(*wrist, dt_s);
+
+  // Home: the gesture fires on the driving hand; then the view glides home and
+  // the hand's gestures wait until it is there.
+  if (gap) home_gesture_.reset();
+  result_.homed = false;
+  const HomeEvidence evidence{requested, h.decision.state == FilterState::Gated, h.probabilities[0],
+                              wrist ? &wrist->position : nullptr, t_ns};
+  if (!glide_.active() && drives && home_gesture_.update(evidence)) {
+    result_.homed = true;
+    glide_.start(result_.view, home_view_, head ? &head->position : nullptr, params_.home, params_.comfort);
+  }
+  result_.homing = glide_.active();
+  const Mode commanded = result_.homing ? Mode::Fixed : requested;
+
+  // Orbit: a new pointing engagement picks its target, and every rotation
+  // onset of that engagement (a re-anchor too) pivots about it.
+  pick_orbit_target(frame, commanded, evidence.gated);
+  if (orbit_target_ && (reanchor || locomotion_.onset_pending(Mode::Rotation))) {
+    orbit_pivot_ = result_.view.orientation.conjugate() * (*orbit_target_ - result_.view.position);
+  }
+  if (orbit_target_) pivot = orbit_pivot_;
+
+  Mode shown_mode = Mode::Fixed;  // what comfort is told is engaged
+  const Pose* target = nullptr;
+  if (result_.homing) {
+    // Locomotion holds the glide's view as its own, so that it continues from
+    // home once the glide is over.
+    smoother_.reset();
+    locomotion_.continue_from(glide_.advance(dt_s));
+    target = &locomotion_.view();
+    shown_mode = Mode::Translation;  // the glide is commanded motion, for comfort's caps
+  } else {
+    // Smooth the wrist only while a mode uses it, from a fresh start at every onset.
+    LocomotionInput in;
+    in.mode = requested;
+    in.head = head_or_null;
+    in.dt_s = dt_s;
+    in.reanchor = reanchor;
+    in.pivot = orbit_target_ ? &orbit_pivot_ : nullptr;
+    in.wrist.position.setConstant(std::numeric_limits<double>::quiet_NaN());  // no frame: unusable
+    if (wrist) {
+      if (requested != Mode::Fixed && params_.smoothing.enabled) {
+        if (reanchor || locomotion_.onset_pending(requested)) smoother_.reset();
+        in.wrist = smoother_.filter(*wrist, dt_s);
+      } else {
+        smoother_.reset();
+        in.wrist = *wrist;
+      }
     } else {
       smoother_.reset();
-      in.wrist = *wrist;
+      if (frame != nullptr) in.wrist = wrist_pose(*frame);  // locomotion holds on it and re-anchors later
     }
-  } else {
-    smoother_.reset();
-    if (frame != nullptr) in.wrist = wrist_pose(*frame);  // locomotion holds on it and re-anchors later
+    target = &locomotion_.update(in);
+    shown_mode = locomotion_.mode();
   }
-
-  const Pose& target = locomotion_.update(in);
   result_.reanchored = locomotion_.anchored();
   result_.mode = locomotion_.mode();
-  const ComfortOutput& shown = comfort_.update(target, result_.mode, pivot, dt_s);
+  result_.orbit_target = result_.mode == Mode::Rotation ? orbit_target_ : std::nullopt;
+  const ComfortOutput& shown = comfort_.update(*target, shown_mode, pivot, dt_s);
   result_.collision_limited = false;
+  result_.clearance_m.reset();  // a map taken away (set_map) leaves no stale clearance
   if (collision_) {
     const CollisionOutput& kept = collision_->update(shown.view, head_or_null);
     if (kept.limited) {
@@ -305,6 +375,8 @@ void Pipeline::drive(Hand hand, const HandFrame* frame, const Pose* head_in, std
   result_.angular_speed_dps = shown.angular_speed_dps;
   result_.vignette = shown.vignette;
   result_.comfort_limited = shown.limited;
+  result_.arm_raised = result_.mode != Mode::Fixed && head && wrist &&
+                       wrist->position.y() > head->position.y() - kArmRaisedBelowHeadM;
 }
 
 }  // namespace handloco

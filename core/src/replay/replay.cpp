@@ -1,6 +1,8 @@
 #include "handloco/replay/replay.hpp"
 
 #include <array>
+#include <chrono>
+#include <thread>
 
 #include "handloco/io/atomic_file.hpp"
 #include "handloco/io/capture_reader.hpp"
@@ -81,6 +83,8 @@ nlohmann::json run_replay(const GestureModel& model, const ReplayOptions& option
   if (!options.events.empty()) metrics.set_onsets(read_gesture_onsets(options.events, only));
 
   StepRows pending;
+  std::optional<std::int64_t> first_t_ns;  // realtime: the capture's first frame time
+  std::chrono::steady_clock::time_point started;
   const auto flush = [&] {
     if (!pending.any()) return;
     if (only && !pending.has(*only)) {
@@ -99,6 +103,15 @@ nlohmann::json run_replay(const GestureModel& model, const ReplayOptions& option
     for (Hand h : {only.value_or(Hand::Right), only.value_or(Hand::Left)}) {
       if (head == nullptr && pending.has(h) && pending.row(h).head) head = &*pending.row(h).head;
     }
+    if (options.realtime) {
+      // The capture's clock: frame t at start + (t - t0).
+      if (!first_t_ns) {
+        first_t_ns = pending.t_ns;
+        started = std::chrono::steady_clock::now();
+      }
+      std::this_thread::sleep_until(started + std::chrono::nanoseconds(pending.t_ns - *first_t_ns));
+    }
+    if (options.before_step) options.before_step(pipeline);
     StepInput input;
     if (pending.has(Hand::Left)) input.left.frame = &pending.row(Hand::Left).frame;
     if (pending.has(Hand::Right)) input.right.frame = &pending.row(Hand::Right).frame;

@@ -27,6 +27,9 @@ void ReplayMetrics::add_motion(std::int64_t t_ns, const StepResult& step) {
   max_vignette_ = std::max(max_vignette_, step.vignette);
   if (step.comfort_limited) ++comfort_limited_frames_;
   if (step.collision_limited) ++collision_limited_frames_;
+  // One collision per contact: a run of limited frames is the view held against the map once.
+  if (step.collision_limited && !previous_collision_limited_) ++collisions_;
+  previous_collision_limited_ = step.collision_limited;
   if (step.clearance_m) min_clearance_m_ = std::min(min_clearance_m_.value_or(*step.clearance_m), *step.clearance_m);
   if (step.reanchored) ++reanchors_;
   // Jitter: the second difference of the view position inside one translation engagement.
@@ -55,6 +58,7 @@ void ReplayMetrics::add(std::int64_t t_ns, const StepResult& step, std::optional
     // The interval up to this frame belongs to the mode the previous frame set.
     const double dt = static_cast<double>(t_ns - *previous_t_ns_) * 1e-9;
     seconds_per_mode_[static_cast<std::size_t>(previous_mode_)] += dt;
+    if (previous_arm_raised_) arm_raised_s_ += dt;
     if (step.mode != previous_mode_) ++mode_switches_;
   } else {
     first_t_ns_ = t_ns;
@@ -62,6 +66,12 @@ void ReplayMetrics::add(std::int64_t t_ns, const StepResult& step, std::optional
   }
   previous_t_ns_ = t_ns;
   previous_mode_ = step.mode;
+  previous_arm_raised_ = step.arm_raised;
+  if (step.homed) ++homes_;
+  if (step.orbit_target && (!last_orbit_target_ || *last_orbit_target_ != *step.orbit_target)) {
+    ++orbit_targets_;
+    last_orbit_target_ = step.orbit_target;
+  }
   ++frames_;
   if (step.classified) {
     ++classified_;
@@ -92,6 +102,9 @@ nlohmann::json ReplayMetrics::summary() const {
                            {"translation", seconds_per_mode_[1]},
                            {"rotation", seconds_per_mode_[2]}};
   s["mode_switches"] = mode_switches_;
+  s["arm_raised_s"] = arm_raised_s_;
+  s["homes"] = homes_;
+  s["orbit_targets"] = orbit_targets_;
   s["excluded_frames"] = excluded_;
   s["labelled_frames"] = labelled_;
   if (labelled_ > 0) {
@@ -112,6 +125,8 @@ nlohmann::json ReplayMetrics::summary() const {
   s["activation_latency_ms"] = {{"median", number_or_null(applied.latency_median_ms)},
                                 {"p95", number_or_null(applied.latency_p95_ms)}};
   s["false_activations_per_min"] = number_or_null(applied.false_activations_per_min);
+  // The count is label-based too: without gesture labels no frame is known to be a false one.
+  s["false_activations"] = any_gesture_label_ ? nlohmann::json(applied.false_activations) : nlohmann::json();
   s["mode_flicker_per_s"] = number_or_null(applied.flicker_per_s);
   if (any_gesture_label_ || onsets_given_) {
     s["gesture_metrics"] = {{"applied", applied_.to_json()},
@@ -124,6 +139,7 @@ nlohmann::json ReplayMetrics::summary() const {
   s["translation_jitter_mm"] = jitter_samples_ > 0 ? nlohmann::json(std::sqrt(jitter_sum_sq_mm_ / static_cast<double>(jitter_samples_))) : nlohmann::json();
   s["comfort_limited_frames"] = comfort_limited_frames_;
   s["collision_limited_frames"] = collision_limited_frames_;
+  s["collisions"] = collisions_;
   s["min_clearance_m"] = min_clearance_m_ ? nlohmann::json(*min_clearance_m_) : nlohmann::json(nullptr);
   s["reanchors"] = reanchors_;
   return s;

@@ -30,8 +30,14 @@ T parse_number(std::string_view text, const std::string& file, std::int64_t line
 }
 
 // The columns the plot reads, in the order of kColumns.
-constexpr std::array<std::string_view, 9> kColumns = {"t_ns",    "mode",    "view_px", "view_py", "view_pz",
-                                                      "view_qx", "view_qy", "view_qz", "view_qw"};
+constexpr std::array<std::string_view, 11> kColumns = {"t_ns",    "mode",    "view_px", "view_py",   "view_pz", "view_qx",
+                                                       "view_qy", "view_qz", "view_qw", "collision", "home"};
+
+// A 0/1 column (TrajectoryWriter writes exactly these).
+bool parse_flag(std::string_view text, const std::string& file, std::int64_t line, std::string_view column) {
+  if (text == "0" || text == "1") return text == "1";
+  throw InputError(file, line, "column " + std::string(column) + ": '" + std::string(text) + "' is not 0 or 1");
+}
 
 // Degrees the view has turned away from `start` (the angle of start⁻¹ · q).
 double turn_degrees(const Eigen::Quaterniond& start, const Eigen::Quaterniond& q) {
@@ -61,6 +67,22 @@ std::vector<plot::Series> by_mode(const std::vector<TrajectorySample>& samples, 
     series.emplace_back(prefix + std::string(mode_name(mode)), std::move(xs), std::move(ys), mode_color(mode), 3);
   }
   return series;
+}
+
+// Dots at the samples where `flag` holds; none (no series, so no legend entry) where it never does.
+void add_event_dots(std::vector<plot::Series>& series, const std::vector<TrajectorySample>& samples,
+                    bool TrajectorySample::*flag, const std::vector<double>& x, const std::vector<double>& y,
+                    const std::string& name, Rgb color, int thickness) {
+  std::vector<double> xs, ys;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    if (!(samples[i].*flag)) continue;
+    xs.push_back(x[i]);
+    ys.push_back(y[i]);
+  }
+  if (xs.empty()) return;
+  plot::Series dots(name, std::move(xs), std::move(ys), color, thickness);
+  dots.points = true;
+  series.push_back(std::move(dots));
 }
 
 // The panels' common width (pixels).
@@ -116,6 +138,8 @@ std::vector<TrajectorySample> read_trajectory(const std::filesystem::path& path)
     for (std::size_t k = 0; k < v.size(); ++k) v[k] = parse_number<double>(fields[index[2 + k]], file, number, kColumns[2 + k]);
     s.view.position = {v[0], v[1], v[2]};
     s.view.orientation = Eigen::Quaterniond(v[6], v[3], v[4], v[5]);
+    s.collision = parse_flag(fields[index[9]], file, number, kColumns[9]);
+    s.home = parse_flag(fields[index[10]], file, number, kColumns[10]);
     samples.push_back(s);
   }
   return samples;
@@ -129,6 +153,9 @@ Rgb mode_color(Mode mode) {
   }
   return {150, 150, 150};
 }
+
+Rgb collision_color() { return plot::kPalette[3]; }
+Rgb home_color() { return plot::kPalette[6]; }
 
 RgbImage render_trajectory_plot(const std::vector<TrajectorySample>& samples, const std::string& title) {
   if (samples.size() < 2) throw std::invalid_argument("a trajectory plot needs at least two samples");
@@ -150,21 +177,31 @@ RgbImage render_trajectory_plot(const std::vector<TrajectorySample>& samples, co
   path.x_label = "x (m)";
   path.y_label = "forward, -z (m)";
   path.series = by_mode(samples, px, forward, "");
+  // Events on top of the path: where the map held the view, and where the view was sent home.
+  add_event_dots(path.series, samples, &TrajectorySample::collision, px, forward, "collision", collision_color(), 4);
+  add_event_dots(path.series, samples, &TrajectorySample::home, px, forward, "home", home_color(), 8);
   path.width = kWidth;
   path.height = 520;
 
   // Colours apart from the mode colours, so a mode's colour only ever means that mode.
-  const plot::LineChart position =
+  // (red is the collisions' own colour, so x is brown).
+  plot::LineChart position =
       time_chart("viewpoint position", "m",
-                 {plot::Series("x", t, px, plot::kPalette[3]), plot::Series("y", t, py, plot::kPalette[2]),
+                 {plot::Series("x", t, px, plot::kPalette[5]), plot::Series("y", t, py, plot::kPalette[2]),
                   plot::Series("z", t, pz, plot::kPalette[4])},
                  360);
   plot::LineChart rotation = time_chart("viewpoint turn from the start", "degrees", by_mode(samples, t, turn, ""), 360);
   rotation.y_min = 0.0;
   plot::LineChart modes =
       time_chart("mode: 0 fixed, 1 translation, 2 rotation", "mode", by_mode(samples, t, mode, ""), 260);
+  add_event_dots(modes.series, samples, &TrajectorySample::collision, t, mode, "collision", collision_color(), 4);
   modes.y_min = -0.2;
   modes.y_max = 2.2;
+  // A home resets the view: a line across every time panel at that instant.
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!samples[i].home) continue;
+    for (plot::LineChart* chart : {&position, &rotation, &modes}) chart->markers.push_back({t[i], "home", home_color()});
+  }
 
   const std::array<RgbImage, 4> panels = {plot::render_line_chart(path), plot::render_line_chart(position),
                                           plot::render_line_chart(rotation), plot::render_line_chart(modes)};

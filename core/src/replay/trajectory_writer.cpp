@@ -40,6 +40,12 @@ void TrajectoryWriter::write(std::int64_t t_ns, Hand hand, const StepResult& ste
     line_ += ',';
     append_number(line_, x);
   }
+  line_ += step.collision_limited ? ",1" : ",0";
+  line_ += step.homed ? ",1" : ",0";
+  for (int axis = 0; axis < 3; ++axis) {
+    line_ += ',';
+    if (step.orbit_target) append_number(line_, (*step.orbit_target)[axis]);
+  }
   line_ += '\n';
   file_.stream() << line_;
 }

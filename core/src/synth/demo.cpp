@@ -7,6 +7,7 @@
 #include "handloco/synth/arm_pose.hpp"
 #include "handloco/synth/kinematics.hpp"
 #include "handloco/synth/reference_hand.hpp"
+#include "handloco/synth/script.hpp"
 
 namespace handloco::synth {
 
@@ -24,35 +25,6 @@ Pose wrist(double x, double y, double z, double yaw, double roll) {
   p.position = Eigen::Vector3d(x, kStandingEyeHeight + y, z);
   p.orientation = (about(Eigen::Vector3d::UnitY(), yaw) * about(Eigen::Vector3d::UnitZ(), roll)).normalized();
   return p;
-}
-
-struct Step {
-  Family family;
-  std::int64_t start_ms, transition_ms, end_ms;
-  WristMotion motion;
-  Pose from, to;
-};
-
-HandTrack track(Hand hand, bool main, const std::vector<Step>& steps) {
-  HandTrack t;
-  t.hand = hand;
-  t.main = main;
-  t.skeleton = reference_skeleton();
-  t.sway_phase = {0.0f, 1.3f, 2.1f, 2.9f, 0.7f, 1.9f, 3.7f, 5.1f};
-  for (const Step& st : steps) {
-    Segment s;
-    s.family = st.family;
-    s.pose = canonical_pose(st.family);
-    s.label = std::string(family_label(st.family, s.pose));
-    s.start_ns = st.start_ms * kMs;
-    s.transition_ns = st.transition_ms * kMs;
-    s.end_ns = st.end_ms * kMs;
-    s.motion = st.motion;
-    s.wrist_from = st.from;
-    s.wrist_to = st.to;
-    t.segments.push_back(s);
-  }
-  return t;
 }
 
 }  // namespace
@@ -76,7 +48,7 @@ Sequence demo_sequence(double rate_hz) {
   Pose back = rest;
   const std::vector<Family> negatives = {Family::V,     Family::L,     Family::ThumbsUp, Family::Horns,
                                          Family::Pinch, Family::Three, Family::HalfCurl, Family::Shaka};
-  std::vector<Step> right = {
+  std::vector<ScriptStep> right = {
       {Family::Relaxed, 0, 0, 2000, WristMotion::Hold, rest, rest},
       {Family::Fist, 2000, 200, 7000, WristMotion::Translate, rest, moved},
       {Family::Relaxed, 7000, 250, 9000, WristMotion::Reposition, moved, side},
@@ -91,21 +63,21 @@ Sequence demo_sequence(double rate_hz) {
     t += 1550;
   }
   right.push_back({Family::Relaxed, t, 250, 30000, WristMotion::Reposition, right.back().to, rest});
-  HandTrack main = track(Hand::Right, true, right);
+  HandTrack main = scripted_track(Hand::Right, true, right);
   main.dropouts.push_back({15000 * kMs, 15300 * kMs});
 
   // Left hand (built as a right hand, mirrored): low, resting, changing between unknown poses.
   const Pose low = wrist(0.22, -0.55, -0.28, 10.0, -30.0);
   Pose low2 = low;
   low2.position += Eigen::Vector3d(0.03, 0.04, -0.05);
-  const std::vector<Step> left = {
+  const std::vector<ScriptStep> left = {
       {Family::Relaxed, 0, 0, 6500, WristMotion::Drift, low, low2},
       {Family::HalfCurl, 6500, 300, 12000, WristMotion::Drift, low2, low},
       {Family::Relaxed, 12000, 300, 18000, WristMotion::Drift, low, low2},
       {Family::Flat, 18000, 300, 23000, WristMotion::Drift, low2, low},
       {Family::Relaxed, 23000, 300, 30000, WristMotion::Drift, low, low2},
   };
-  seq.hands.push_back(track(Hand::Left, false, left));
+  seq.hands.push_back(scripted_track(Hand::Left, false, left));
   seq.hands.push_back(main);
   return seq;
 }

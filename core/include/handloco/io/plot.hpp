@@ -69,6 +69,9 @@ struct Series {
   std::vector<double> y;  // as long as x; a non-finite point breaks the line
   std::optional<Rgb> color;  // default: palette(index of the series)
   int thickness = 2;
+  // A scatter: a square dot (thickness + 2 pixels wide) at every finite point and
+  // no line, for events along a curve (a replay's collisions and homes).
+  bool points = false;
 };
 
 // A dashed vertical line across the plot, e.g. the epoch a model was kept from.

@@ -160,6 +160,9 @@ struct LocomotionInput {
   const Pose* head = nullptr;  // TRACKING space; null (or non-finite): unknown
   double dt_s = 0.0;           // since the previous update, for the speed-dependent gain
   bool reanchor = false;       // tracking was reacquired: make this frame an onset
+  // TRACKING space; on an onset it replaces the head as the pivot (the head
+  // still gives the right axis): the orbit target (orbit.hpp). Null: the head.
+  const Eigen::Vector3d* pivot = nullptr;
 };
 
 class LocomotionController {
@@ -206,7 +209,7 @@ class LocomotionController {
   void reanchor(const Pose& wrist_in_tracking, const Pose* head_in_tracking = nullptr);
 
  private:
-  void anchor(const Pose& wrist, const Pose* head);  // wrist already sanitised
+  void anchor(const Pose& wrist, const Pose* head, const Eigen::Vector3d* pivot = nullptr);  // wrist sanitised
   bool incremental() const;
   Eigen::Vector3d translated(const Eigen::Vector3d& wrist_position, double dt_s);
   Eigen::Quaterniond hand_turn(const Eigen::Quaterniond& wrist_orientation, double dt_s);
@@ -223,8 +226,8 @@ class LocomotionController {
   bool anchor_pending_ = true;  // next usable update re-anchors whatever its mode
   bool anchored_ = false;
   // The pivot and the head's horizontal right axis at onset (tracking space).
-  bool has_head0_ = false;
-  Eigen::Vector3d head0_ = Eigen::Vector3d::Zero();
+  bool has_pivot0_ = false;
+  Eigen::Vector3d pivot0_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d right0_ = Eigen::Vector3d::UnitX();
   // Incremental shaping: the previous wrist and the sums since onset.
   Pose wrist_prev_;

@@ -3,6 +3,11 @@
 //   HandFrame → features → classifier (MLP) → gesture filter → mode
 //   wrist → One Euro smoothing → locomotion (gain, axes, pivot) → comfort
 //         → collision and tether (only with a map) → view.
+// Beside the pipe, two aids read the same filtered mode: the home gesture
+// (home.hpp: two short still fists glide the view home, and the hand's
+// gestures wait until it is there) and, with a map and rotation_pivot =
+// pointed, the orbit target (orbit.hpp: a pointing onset picks the map point
+// the index finger aims at, and the turn pivots about it).
 // Collision comes last so that nothing after it can move the eye into the
 // map; what it changes is fed back to comfort and locomotion (displace()), so
 // both continue from the view that is shown (collision.hpp).
@@ -36,10 +41,12 @@
 #include "handloco/pipe/comfort.hpp"
 #include "handloco/pipe/features.hpp"
 #include "handloco/pipe/gesture_filter.hpp"
+#include "handloco/pipe/home.hpp"
 #include "handloco/hand/hand_frame.hpp"
 #include "handloco/pipe/locomotion.hpp"
 #include "handloco/pipe/model_file.hpp"
 #include "handloco/pipe/one_euro.hpp"
+#include "handloco/pipe/orbit.hpp"
 
 namespace handloco {
 
@@ -93,6 +100,8 @@ struct PipelineParams {
   PoseSmoothingParams smoothing{};  // disabled: the raw wrist
   ComfortParams comfort{};          // disabled: no caps, no vignette
   CollisionParams collision{};      // config: locomotion.collision; acts only with a map
+  OrbitParams orbit{};              // config: locomotion.rotation_pivot, locomotion.orbit; needs a map
+  HomeParams home{};                // config: locomotion.home; off here, on in default_config()
   TimingParams timing{};
   HandChoice hand = Hand::Right;    // for the two-hand step()
   double handover_ms = 1000.0;      // >= 0: with `either`, how long a released hand still holds
@@ -135,8 +144,21 @@ struct StepResult {
   bool comfort_limited = false;            // a comfort cap changed this frame's motion
   bool collision_limited = false;          // collision or tether changed this frame's view
   std::optional<double> clearance_m;       // eye to the map's nearest point; nullopt: no collision map
+  // World point the rotation pivots about (locomotion.rotation_pivot = pointed):
+  // the map point the index finger picked at the pointing onset; nullopt: the head.
+  std::optional<Eigen::Vector3d> orbit_target;
+  bool homed = false;                      // the home gesture fired on this frame (the view glides home)
+  bool homing = false;                     // the view is gliding home (gestures wait)
+  // A mode is engaged and the locomotion wrist is higher than the head minus
+  // kArmRaisedBelowHeadM (the "gorilla arm" measure); false without a head pose.
+  bool arm_raised = false;
   std::array<HandStep, 2> hands{};         // indexed by Hand
 };
+
+// The arm counts as raised (StepResult::arm_raised) with the wrist above this
+// far below the head: a hand held near eye height tires the shoulder within
+// minutes (the "gorilla arm"; docs/locomotion.md).
+inline constexpr double kArmRaisedBelowHeadM = 0.2;
 
 // A frame of one hand plus what the runtime says about it.
 struct HandInput {
@@ -155,9 +177,11 @@ class Pipeline {
   // Copies the model: the pipeline owns its inference scratch space. Throws
   // InputError for a model without the three classes, std::invalid_argument
   // for bad params. With a map (and params.collision.enabled) the eye is kept
-  // out of the map's points and inside its bounds plus the tether margin.
+  // out of the map's points and inside its bounds plus the tether margin, and
+  // with rotation_pivot = pointed the map gives the orbit targets. The home
+  // view is params.home.view if set, else the initial view, until set_home().
   Pipeline(GestureModel model, const std::string& model_name, PipelineParams params = {},
-           Pose initial_view = {}, std::shared_ptr<const PointIndex> collision_map = nullptr);
+           Pose initial_view = {}, std::shared_ptr<const PointIndex> map = nullptr);
 
   // One step with both hands' frames (either may be null, not both: throws
   // std::invalid_argument), the head pose in tracking space (may be null).
@@ -167,6 +191,17 @@ class Pipeline {
   // The locomotion hand's frame alone, whichever side it is (no handedness
   // arbitration): the single-hand pipe of the reference design.
   const StepResult& step(const HandFrame& frame, const Pose* head = nullptr);
+
+  // A new map (the live map, --watch) from the next step on, for collision and
+  // orbit alike; null: none. The eye, wherever the old map left it, is pushed
+  // out of the new one's points on the next step if it is inside them.
+  void set_map(std::shared_ptr<const PointIndex> map);
+  const std::shared_ptr<const PointIndex>& map() const { return map_; }
+
+  // Where the home gesture takes the view (validated and normalised as the
+  // initial view; throws std::invalid_argument for an unusable pose).
+  void set_home(const Pose& view);
+  const Pose& home() const { return home_view_; }
 
   const StepResult& last() const { return result_; }
   const GestureModel& model() const { return model_; }
@@ -179,6 +214,7 @@ class Pipeline {
   };
   void classify(const HandInput& input, Hand hand, std::int64_t t_ns);
   void drive(Hand hand, const HandFrame* frame, const Pose* head, std::int64_t t_ns, bool arbitrated);
+  void pick_orbit_target(const HandFrame* frame, Mode requested, bool gated);
   std::optional<Hand> arbitrate(double dt_ms);
 
   GestureModel model_;
@@ -189,7 +225,14 @@ class Pipeline {
   LocomotionController locomotion_;
   PoseSmoother smoother_;
   ComfortLimiter comfort_;
+  std::shared_ptr<const PointIndex> map_;
   std::optional<CollisionConstraint> collision_;  // engaged only with a map
+  HomeGesture home_gesture_;
+  HomeGlide glide_;
+  Pose home_view_;
+  std::optional<Eigen::Vector3d> orbit_target_;  // world; held while its pointing engagement lasts
+  Eigen::Vector3d orbit_pivot_ = Eigen::Vector3d::Zero();  // the target in tracking space, from the onset view
+  Mode previous_requested_ = Mode::Fixed;
   std::vector<float> feature_buffer_;
   std::vector<float> probability_buffer_;
   std::optional<std::int64_t> previous_t_ns_;

@@ -47,6 +47,12 @@ struct ReplayOptions {
   // trajectory without core knowing about rendering). An exception from it ends the
   // replay as any error does: no trajectory or summary is committed.
   std::function<void(const ReplayStep&)> on_step;
+  // Optional: called before every step with the pipe (e.g. to swap in a new map from a
+  // watched directory: Pipeline::set_map). Exceptions end the replay as on_step's do.
+  std::function<void(Pipeline&)> before_step;
+  // Step the capture at its own pace (each frame at its recorded time after the first),
+  // for a replay that follows something outside it in real time (a live map).
+  bool realtime = false;
 };
 
 // Runs every step through the pipe. Throws InputError for a bad capture

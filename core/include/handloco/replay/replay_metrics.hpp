@@ -10,7 +10,20 @@
 //   translation_jitter_mm  RMS of the view position's second difference over
 //                          runs of three frames inside one translation engagement
 //   collision_limited_frames  frames whose view collision or tether changed
+//   collisions             collision events: each run of consecutive
+//                          collision-limited frames counts once
 //   min_clearance_m        the smallest eye-to-map distance seen (null: no map)
+// and the operator measures:
+//   arm_raised_s           seconds with StepResult::arm_raised (a mode engaged,
+//                          the wrist above the head minus 0.2 m: "gorilla arm"),
+//                          each interval credited to the frame that starts it,
+//                          as seconds_per_mode is
+//   false_activations      the count behind false_activations_per_min (null
+//                          without gesture labels, like the other label-based keys)
+//   homes                  frames on which the home gesture fired
+//   orbit_targets          targets turned about (rotation_pivot pointed): each
+//                          new picked point counts once, a glitch inside its
+//                          engagement does not count it again
 
 #include <array>
 #include <cstdint>
@@ -54,6 +67,11 @@ class ReplayMetrics {
   std::array<std::size_t, 4> unclassified_{};  // by FeatureStatus
   std::array<double, 3> seconds_per_mode_{};
   std::size_t mode_switches_ = 0;
+  double arm_raised_s_ = 0.0;
+  bool previous_arm_raised_ = false;
+  std::size_t homes_ = 0;
+  std::size_t orbit_targets_ = 0;
+  std::optional<Eigen::Vector3d> last_orbit_target_;
   std::optional<std::int64_t> previous_t_ns_;
   Mode previous_mode_ = Mode::Fixed;
   std::int64_t first_t_ns_ = 0;
@@ -75,6 +93,8 @@ class ReplayMetrics {
   double max_vignette_ = 0.0;
   std::size_t comfort_limited_frames_ = 0;
   std::size_t collision_limited_frames_ = 0;
+  std::size_t collisions_ = 0;  // runs of collision-limited frames
+  bool previous_collision_limited_ = false;
   std::optional<double> min_clearance_m_;  // nullopt: no collision map
   std::size_t reanchors_ = 0;
   std::size_t translation_run_ = 0;  // consecutive translation frames without an onset

@@ -1,7 +1,8 @@
 #pragma once
 // A replay's trajectory as a picture: the viewpoint's path seen from above,
 // its position and its turn over time, and the locomotion mode over time, each
-// coloured by mode. `handloco replay --plot` draws it from trajectory.csv.
+// coloured by mode, with the frames the view was held by the collision map and
+// the home gestures marked. `handloco replay --plot` draws it from trajectory.csv.
 
 #include <cstdint>
 #include <filesystem>
@@ -17,21 +18,29 @@ struct TrajectorySample {
   std::int64_t t_ns = 0;
   Mode mode = Mode::Fixed;
   Pose view;
+  bool collision = false;  // the collision map or tether changed this frame's view
+  bool home = false;       // the home gesture fired on this frame
 };
 
 // Reads a trajectory.csv as TrajectoryWriter writes it (kTrajectoryHeader).
-// Throws InputError (file:line: what) for a different header, a short row, a
-// number that does not parse or an unknown mode.
+// Throws InputError (file:line: what) for a header without a column it reads,
+// a short row, a number that does not parse, an unknown mode or a collision /
+// home flag other than 0 or 1.
 std::vector<TrajectorySample> read_trajectory(const std::filesystem::path& path);
 
 // Mode colours shared by every picture of the project: fixed grey,
 // translation blue, rotation orange.
 Rgb mode_color(Mode mode);
+// The event colours: collision frames red, home events pink (no curve uses either).
+Rgb collision_color();
+Rgb home_color();
 
 // Four panels stacked: the path from above (x right, -z up: "forward" is up),
 // position x/y/z against time, the view's turn from its first orientation
-// (degrees) against time, and the mode against time. Throws
-// std::invalid_argument for fewer than two samples.
+// (degrees) against time, and the mode against time. Collision frames are dots
+// on the path and on the mode curve, home events dots on the path and dashed
+// vertical lines across the time panels. Throws std::invalid_argument for
+// fewer than two samples.
 RgbImage render_trajectory_plot(const std::vector<TrajectorySample>& samples, const std::string& title);
 
 }  // namespace handloco

@@ -2,6 +2,10 @@
 // trajectory.csv: one row per frame of the locomotion hand, as `handloco replay`
 // writes it. Frames the classifier could not see (hand inactive, joints invalid)
 // leave `gesture` and the probabilities empty: they were not classified.
+// `collision` is 1 on a frame whose view collision or tether changed, `home` 1
+// on the frame the home gesture fired; target_x/y/z is the world point the
+// rotation orbits (locomotion.rotation_pivot = pointed), empty when it turns
+// about the head.
 
 #include <filesystem>
 #include <string>
@@ -14,7 +18,7 @@ namespace handloco {
 
 inline constexpr std::string_view kTrajectoryHeader =
     "t_ns,hand,gesture,p_fist,p_pointing,p_unknown,mode,view_px,view_py,view_pz,view_qx,view_qy,"
-    "view_qz,view_qw";
+    "view_qz,view_qw,collision,home,target_x,target_y,target_z";
 
 class TrajectoryWriter {
  public:

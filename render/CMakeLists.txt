@@ -19,6 +19,8 @@ add_library(handloco_render
   src/cloud_loader.cpp
   src/voxel_downsample.cpp
   src/ply_writer.cpp
+  # following a map as it grows (--watch)
+  src/cloud_watch.cpp
   # the bundled scene
   src/scan_simulator.cpp
   src/warehouse_scene.cpp
@@ -26,7 +28,8 @@ add_library(handloco_render
 add_library(handloco::render ALIAS handloco_render)
 set_target_properties(handloco_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(handloco_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(handloco_render PUBLIC handloco::core)
+find_package(Threads REQUIRED)  # cloud_watch.cpp's watch thread
+target_link_libraries(handloco_render PUBLIC handloco::core Threads::Threads)
 handloco_warnings(handloco_render)
 
 # PCL 1.13, the reference reader: its imported targets make its headers SYSTEM

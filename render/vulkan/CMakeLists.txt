@@ -33,6 +33,8 @@ add_library(handloco_vulkan
   src/camera.cpp
   src/batches.cpp
   src/hand_overlay.cpp
+  src/target_marker.cpp
+  src/live_map.cpp
   src/text_dots.cpp
   src/replay_frames.cpp
   src/vk_context.cpp

@@ -370,7 +370,7 @@ FrameStats Renderer::Impl::draw(const FrameDesc& desc, const ImageTarget* target
 // end points (drawn as lines). Returns the joint count.
 std::uint32_t Renderer::Impl::put_hands(const FrameDesc& desc, std::uint32_t& line_vertices) {
   std::vector<const HandOverlay*> hands;
-  for (const auto* hand : {&desc.hand, &desc.other_hand, &desc.text}) {
+  for (const auto* hand : {&desc.hand, &desc.other_hand, &desc.text, &desc.marker}) {
     if (*hand) hands.push_back(&**hand);
   }
   auto* out = static_cast<render::CloudVertex*>(hand_vertices.mapped);
@@ -565,6 +565,59 @@ Renderer::~Renderer() = default;
 std::string Renderer::device_name() const { return impl_->context->name; }
 bool Renderer::compute_path_supported() const { return impl_->context->int64_atomics; }
 void Renderer::set_cloud(const render::PointCloud& cloud) { impl_->set_cloud(cloud); }
+
+struct PreparedCloud::Data {
+  const VkContext* context = nullptr;
+  Buffer vertices;
+  std::vector<render::Aabb> boxes;
+  std::uint32_t batch_size = kBatchSize;
+  std::size_t points = 0;
+  ~Data() {
+    if (context != nullptr) destroy(*context, vertices);
+  }
+};
+
+PreparedCloud::PreparedCloud() = default;
+PreparedCloud::PreparedCloud(PreparedCloud&&) noexcept = default;
+PreparedCloud& PreparedCloud::operator=(PreparedCloud&&) noexcept = default;
+PreparedCloud::~PreparedCloud() = default;
+std::size_t PreparedCloud::point_count() const { return data_ ? data_->points : 0; }
+
+PreparedCloud Renderer::prepare_cloud(const render::PointCloud& cloud) const {
+  PointBatches batches = make_batches(cloud.vertices);
+  PreparedCloud out;
+  out.data_ = std::make_unique<PreparedCloud::Data>();
+  PreparedCloud::Data& d = *out.data_;
+  d.context = impl_->context.get();
+  if (batches.vertices.empty()) return out;
+  const std::size_t bytes = batches.vertices.size() * sizeof(render::CloudVertex);
+  d.vertices = create_mapped_buffer(*d.context, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+  std::memcpy(d.vertices.mapped, batches.vertices.data(), bytes);
+  d.boxes = std::move(batches.boxes);
+  d.batch_size = batches.batch_size;
+  d.points = batches.vertices.size();
+  return out;
+}
+
+void Renderer::swap_cloud(PreparedCloud cloud) {
+  Impl& i = *impl_;
+  if (!cloud.data_ || cloud.data_->context != i.context.get()) {
+    throw std::invalid_argument("swap_cloud: a cloud prepared by another renderer, or moved from");
+  }
+  // draw() waited for its frame, so nothing in flight reads the old buffers.
+  destroy(*i.context, i.vertices);
+  destroy(*i.context, i.visible);
+  PreparedCloud::Data& d = *cloud.data_;
+  i.vertices = d.vertices;
+  d.vertices = Buffer{};  // the renderer owns it now
+  i.boxes = std::move(d.boxes);
+  i.batch_size = d.batch_size;
+  i.points = d.points;
+  i.descriptors_dirty = true;
+  if (!i.boxes.empty()) {
+    i.visible = create_buffer(*i.context, i.boxes.size() * sizeof(std::uint32_t), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+  }
+}
 std::size_t Renderer::point_count() const { return impl_->points; }
 FrameStats Renderer::draw(const FrameDesc& desc) { return impl_->draw(desc, nullptr); }
 

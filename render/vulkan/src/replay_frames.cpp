@@ -8,6 +8,7 @@
 #include <string>
 
 #include "handloco/vulkan/hand_overlay.hpp"
+#include "handloco/vulkan/target_marker.hpp"
 
 namespace handloco::vulkan {
 
@@ -46,6 +47,7 @@ FrameDesc replay_frame_desc(const ReplayStep& step, const ReplayFrameOptions& op
   desc.vignette = static_cast<float>(std::clamp(step.step.vignette, 0.0, 1.0));
   desc.background = Rgb{24, 26, 32};
   if (step.hand != nullptr) desc.hand = make_hand_overlay(*step.hand, step.step.mode, isometry(step.step.view));
+  if (step.step.orbit_target) desc.marker = make_target_marker(step.step.orbit_target->cast<float>());
   return desc;
 }
 

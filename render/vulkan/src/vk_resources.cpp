@@ -21,7 +21,10 @@ VkDeviceMemory allocate(const VkContext& context, const VkMemoryRequirements& ne
 
 }  // namespace
 
-Buffer create_buffer(const VkContext& context, VkDeviceSize size, VkBufferUsageFlags usage, bool host_visible) {
+namespace {
+// A buffer in memory with `flags`, mapped when they include HOST_VISIBLE.
+Buffer create_buffer_in(const VkContext& context, VkDeviceSize size, VkBufferUsageFlags usage,
+                        VkMemoryPropertyFlags flags) {
   Buffer out;
   out.size = size;
   VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
@@ -32,17 +35,31 @@ Buffer create_buffer(const VkContext& context, VkDeviceSize size, VkBufferUsageF
   VkMemoryRequirements needs;
   vkGetBufferMemoryRequirements(context.device, out.buffer, &needs);
   try {
-    out.memory = allocate(context, needs,
-                          host_visible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
-                                       : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT,
-                          "vkAllocateMemory (buffer)");
+    out.memory = allocate(context, needs, flags, "vkAllocateMemory (buffer)");
     vk_check(vkBindBufferMemory(context.device, out.buffer, out.memory, 0), "vkBindBufferMemory");
-    if (host_visible) vk_check(vkMapMemory(context.device, out.memory, 0, VK_WHOLE_SIZE, 0, &out.mapped), "vkMapMemory");
+    if (flags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) {
+      vk_check(vkMapMemory(context.device, out.memory, 0, VK_WHOLE_SIZE, 0, &out.mapped), "vkMapMemory");
+    }
   } catch (...) {
     destroy(context, out);
     throw;
   }
   return out;
+}
+constexpr VkMemoryPropertyFlags kMappable = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+}  // namespace
+
+Buffer create_buffer(const VkContext& context, VkDeviceSize size, VkBufferUsageFlags usage, bool host_visible) {
+  const VkMemoryPropertyFlags device_local = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+  return create_buffer_in(context, size, usage, host_visible ? kMappable : device_local);
+}
+
+Buffer create_mapped_buffer(const VkContext& context, VkDeviceSize size, VkBufferUsageFlags usage) {
+  try {
+    return create_buffer_in(context, size, usage, kMappable | VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  } catch (const VulkanError&) {
+    return create_buffer_in(context, size, usage, kMappable);  // a discrete GPU without it: the GPU reads over the bus
+  }
 }
 
 void destroy(const VkContext& context, Buffer& buffer) {

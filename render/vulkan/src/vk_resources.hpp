@@ -19,6 +19,10 @@ struct Buffer {
 
 // host_visible: HOST_VISIBLE | HOST_COHERENT and mapped; otherwise DEVICE_LOCAL.
 Buffer create_buffer(const VkContext& context, VkDeviceSize size, VkBufferUsageFlags usage, bool host_visible);
+// Mapped, and device-local where the device has memory that is both (lavapipe,
+// integrated GPUs, resizable BAR): filled by a memcpy on any thread, no queue
+// submission, so a cloud can be uploaded off the frame thread (prepare_cloud).
+Buffer create_mapped_buffer(const VkContext& context, VkDeviceSize size, VkBufferUsageFlags usage);
 void destroy(const VkContext& context, Buffer& buffer);
 // Copies `bytes` into a device-local buffer through a staging buffer.
 void upload(const VkContext& context, const Buffer& target, const void* data, std::size_t bytes);

@@ -73,6 +73,8 @@ struct FrameDesc {
   std::optional<HandOverlay> other_hand;  // XR shows both hands: the one not steering, in its own colour
   // Dots drawn like a hand's joints, no bones: a prompt's dot-matrix text (text_dots.hpp).
   std::optional<HandOverlay> text;
+  // The orbit target (target_marker.hpp), drawn like a hand: a dot and its cross.
+  std::optional<HandOverlay> marker;
   float joint_px = 7.0f;  // diameter of a hand joint's dot
   // XR: each eye's pose and field of view as the runtime locates them (one entry: mono; two:
   // stereo, left then right). When set, they replace view, stereo, ipd_m and the lens's field
@@ -96,6 +98,23 @@ struct FrameStats {
   double frame_ms = 0.0;               // CPU wall time: record, submit, wait
 };
 
+// A cloud made ready to draw off the frame thread (Renderer::prepare_cloud): batched and
+// copied into a buffer of its own; Renderer::swap_cloud shows it between two frames. It
+// holds a buffer of its renderer's device: it must not outlive that renderer.
+class PreparedCloud {
+ public:
+  PreparedCloud();
+  PreparedCloud(PreparedCloud&&) noexcept;
+  PreparedCloud& operator=(PreparedCloud&&) noexcept;
+  ~PreparedCloud();  // frees its buffer unless it was swapped in
+  std::size_t point_count() const;
+
+ private:
+  friend class Renderer;
+  struct Data;
+  std::unique_ptr<Data> data_;
+};
+
 class Renderer {
  public:
   explicit Renderer(const RendererOptions& options = {});
@@ -108,6 +127,13 @@ class Renderer {
 
   // Batches (make_batches) and uploads the cloud; replaces the previous one.
   void set_cloud(const render::PointCloud& cloud);
+  // The live map (--watch): prepare_cloud may run on another thread while draw()
+  // runs (it creates a buffer and fills it by memcpy, with no queue submission);
+  // swap_cloud, on the frame thread between frames, shows it and frees the
+  // previous cloud (draw() has waited for the last frame). The buffer is in mapped
+  // memory, device-local where the device has such memory (create_mapped_buffer).
+  PreparedCloud prepare_cloud(const render::PointCloud& cloud) const;
+  void swap_cloud(PreparedCloud cloud);
   std::size_t point_count() const;
 
   // Renders one frame and waits for it. Throws std::invalid_argument on a bad desc

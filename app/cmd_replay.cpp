@@ -2,6 +2,7 @@
 // smoothing, locomotion, comfort and, with --cloud, collision with the map.
 
 #include <algorithm>
+#include <filesystem>
 #include <initializer_list>
 #include <iostream>
 #include <map>
@@ -50,10 +51,13 @@ struct ReplayFlags {
   std::optional<RotationFrame> rotation_frame;
   std::optional<RotationAxes> rotation_axes;
   std::optional<FistMode> fist_mode;
+  std::optional<RotationPivot> rotation_pivot;
   bool no_filter = false;
   bool no_smoothing = false;
   bool no_comfort = false;
   bool plot = false;
+  bool realtime = false;
+  bool watch = false;
   std::filesystem::path cloud;  // empty: no collision map
 #ifdef HANDLOCO_HAS_RENDER
   ReplayRenderFlags render;
@@ -113,6 +117,10 @@ void add_replay_command(CLI::App& app, Action& action) {
                     fist_mode_name,
                     "translate: the fist moves the view (the reference); translate_yaw: it also turns the view "
                     "about up as the wrist yaws (grab the world)");
+  add_choice_option(cmd, "--rotation-pivot", flags->rotation_pivot, {RotationPivot::Head, RotationPivot::Pointed},
+                    rotation_pivot_name,
+                    "head: pointing turns the view about the head (the reference); pointed: about the map point "
+                    "the index finger aims at when pointing begins (orbit; needs --cloud)");
   cmd->add_flag("--no-filter", flags->no_filter,
                 "skip the gesture filter: the per-frame argmax decides the mode (the reference design)");
   cmd->add_flag("--no-smoothing", flags->no_smoothing, "skip the One Euro filter on the wrist");
@@ -129,6 +137,15 @@ void add_replay_command(CLI::App& app, Action& action) {
                                 "plus locomotion.collision.margin_m (off with locomotion.collision.enabled false); "
                                 "with --render also the scene drawn")
                     ->option_text("FILE (default: no collision; --render draws assets/scenes/warehouse.ply)");
+  cmd->add_flag("--realtime", flags->realtime,
+                "step the capture at its own pace (each frame at its recorded time), e.g. with --watch to "
+                "follow a map that a robot is building");
+  [[maybe_unused]] auto* watch =
+      cmd->add_flag("--watch", flags->watch,
+                    "follow --cloud while replaying: a file is reloaded when it is replaced; a directory's newest "
+                    "complete .ply/.pcd is the map (files still being written are skipped); each new map is "
+                    "collided with, and drawn with --render, from the next step (docs/live-map.md)")
+          ->needs(cloud);
 #ifdef HANDLOCO_HAS_RENDER
   add_replay_render_options(cmd, flags->render);
 #else
@@ -151,17 +168,28 @@ void add_replay_command(CLI::App& app, Action& action) {
       if (flags->rotation_frame) o.pipeline.locomotion.rotation_frame = *flags->rotation_frame;
       if (flags->rotation_axes) o.pipeline.locomotion.rotation_axes = *flags->rotation_axes;
       if (flags->fist_mode) o.pipeline.locomotion.fist_mode = *flags->fist_mode;
+      if (flags->rotation_pivot) o.pipeline.orbit.pivot = *flags->rotation_pivot;
+      if (o.pipeline.orbit.pivot == RotationPivot::Pointed && flags->cloud.empty()) {
+        std::cerr << "replay: rotation pivot 'pointed' needs a map (--cloud) to pick targets in; without one "
+                     "pointing turns the view about the head\n";
+      }
       if (flags->no_filter) o.pipeline.filter.enabled = false;
       if (flags->no_smoothing) o.pipeline.smoothing.enabled = false;
       if (flags->no_comfort) o.pipeline.comfort.enabled = false;
+      o.realtime = flags->realtime;
 
       const GestureModel model = load_model(o.model);
 #ifdef HANDLOCO_HAS_RENDER
-      // The map before anything is written: a bad file leaves no output behind.
+      // The map before anything is written: a bad file leaves no output behind. A watched
+      // directory has none yet: the watch brings each one (handloco/vulkan/live_map.hpp).
+      const bool watched_dir = watched_directory(flags->cloud, flags->watch);
       if (!flags->cloud.empty()) {
+        flags->render.cloud = flags->cloud;
+        flags->render.watched_dir = watched_dir;
+      }
+      if (!flags->cloud.empty() && !watched_dir) {
         const CollisionMap map = load_collision_map(flags->cloud);
         o.collision_map = map.index;
-        flags->render.cloud = flags->cloud;
         std::cout << "replay: " << describe(map, flags->cloud, o.pipeline.collision.enabled) << '\n';
       }
       // Set up (ffmpeg, cloud, Vulkan) before the replay, so a missing piece fails fast.
@@ -170,6 +198,12 @@ void add_replay_command(CLI::App& app, Action& action) {
         render.emplace(flags->render);
         o.on_step = render->hook();
       }
+      std::optional<vulkan::LiveMap> live;
+      if (flags->watch) {
+        live.emplace(vulkan::LiveMapOptions{flags->cloud, flags->render.voxel, o.pipeline.collision.enabled},
+                     render ? &render->renderer() : nullptr);
+        o.before_step = [&live](Pipeline& pipeline) { live->swap_into(pipeline); };
+      }
 #endif
       const nlohmann::json summary = run_replay(model, o);
       const std::string hand = summary["hand"].get<std::string>();
@@ -177,6 +211,14 @@ void add_replay_command(CLI::App& app, Action& action) {
                 << (hand == "either" ? "either hand" : "the " + hand + " hand") << " -> "
                 << (o.out_dir / "trajectory.csv").string()
                 << ", " << (o.out_dir / "summary.json").string() << '\n';
+      // The operator's measures at a glance (docs/comfort.md; all in summary.json).
+      std::cout << "replay: operator: " << summary["arm_raised_s"].get<double>() << " s arm raised, "
+                << summary["homes"].get<std::size_t>() << " homes, " << summary["collisions"].get<std::size_t>()
+                << " collisions\n";
+      if (o.pipeline.orbit.pivot == RotationPivot::Pointed && o.collision_map) {
+        std::cout << "replay: orbit: " << summary["orbit_targets"].get<std::size_t>()
+                  << " picked target(s) turned about\n";
+      }
       if (o.collision_map && o.pipeline.collision.enabled) {
         std::cout << "replay: collision: " << summary["collision_limited_frames"].get<std::size_t>()
                   << " frames limited, min clearance " << summary["min_clearance_m"].get<double>() << " m\n";

@@ -1,6 +1,7 @@
 // handloco xr: the live pipe on an OpenXR runtime (a headset, or
 // xr/replay_runtime replaying a recording: docs/xr.md).
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -18,9 +19,9 @@ void add_xr_command(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("xr",
                                  "Run the per-frame pipe live on the active OpenXR runtime (XR_EXT_hand_tracking): "
                                  "both hands -> MLP -> gesture filter -> locomotion -> comfort; writes "
-                                 "DIR/trajectory.csv");
+                                 "DIR/trajectory.csv and DIR/summary.json");
   cmd->add_option("--model", options->model, "model JSON (handloco-model/1)")->option_text("FILE REQUIRED")->required();
-  cmd->add_option("--out", options->out_dir, "output directory for trajectory.csv")
+  cmd->add_option("--out", options->out_dir, "output directory for trajectory.csv and summary.json")
       ->option_text("DIR REQUIRED")
       ->required();
   cmd->add_option("--config", *config, "config JSON (handloco-config/1)")
@@ -35,6 +36,11 @@ void add_xr_command(CLI::App& app, Action& action) {
                                 "the scene drawn around the operator (PLY or PCD); given, also the map the eye "
                                 "collides with and is tethered to (locomotion.collision; headless too)")
                     ->option_text("FILE (default: assets/scenes/warehouse.ply, drawn only)");
+  cmd->add_flag("--watch", options->watch,
+                "follow --cloud while the session runs: a file is reloaded when it is replaced; a directory's "
+                "newest complete .ply/.pcd is the map (files still being written are skipped; a bad file is "
+                "reported and the map stays); each new map is drawn and collided with from the next frame")
+      ->needs(cloud);
   cmd->add_option("--voxel", options->voxel_m, "voxel-downsample the cloud first (metres), for speed")
       ->check(CLI::PositiveNumber)
       ->option_text("M");
@@ -61,18 +67,21 @@ void add_xr_command(CLI::App& app, Action& action) {
     const std::filesystem::path map = options->cloud;
     options->edl = !*no_edl;
     options->label_hand = *label_hand == "left" ? Hand::Left : Hand::Right;
-    if (options->headless) options->cloud.clear();  // nothing is drawn
+    if (options->headless && !options->watch) options->cloud.clear();  // nothing is drawn (a watch still collides)
     action = [options, config, map_given, map] {
       options->pipeline = config->empty() ? default_config() : load_config(*config);
       const GestureModel model = load_model(options->model);
-      if (map_given) {
+      // A watched directory has no map yet: the watch brings each one (handloco/vulkan/live_map.hpp).
+      const bool watched_dir = watched_directory(map, options->watch);
+      if (map_given && !watched_dir) {
         const CollisionMap collision = load_collision_map(map);
         options->collision_map = collision.index;
         std::cout << "xr: " << describe(collision, map, options->pipeline.collision.enabled) << '\n';
       }
       const xr::XrAppResult result = xr::run_xr_app(model, *options);
       std::cout << "xr: " << result.frames << " frames from '" << result.runtime << "' -> "
-                << (options->out_dir / "trajectory.csv").string() << '\n';
+                << (options->out_dir / "trajectory.csv").string() << ", "
+                << (options->out_dir / "summary.json").string() << '\n';
       if (!options->record.empty()) std::cout << "xr: recording -> " << options->record.string() << '\n';
       if (!result.graphics.empty()) {
         std::cout << "xr: " << result.frames_rendered << " frames drawn on " << result.graphics << '\n';
@@ -81,6 +90,14 @@ void add_xr_command(CLI::App& app, Action& action) {
         std::cout << "xr: the runtime restarted the session " << result.sessions_begun - 1 << " time(s)\n";
       }
       if (result.guided_complete) std::cout << "xr: guided recording complete\n";
+      if (options->watch) {
+        std::cout << "xr: " << result.map_swaps << " map swap(s); frame work median " << result.median_frame_ms
+                  << " ms, worst " << result.worst_frame_ms << " ms, worst at a swap " << result.worst_swap_frame_ms
+                  << " ms (swap frames:";
+        for (double ms : result.swap_frame_ms) std::cout << ' ' << ms;
+        std::cout << " ms), median after the last swap " << result.median_after_swap_ms << " ms, worst while a map "
+                  << "loaded " << result.worst_loading_frame_ms << " ms\n";
+      }
       if (result.interrupted) std::cout << "xr: ended by SIGINT/SIGTERM; every frame up to it is kept\n";
       if (result.session_lost) {
         std::cerr << "handloco xr: the session was lost before it ended; outputs hold the frames up to the loss\n";

@@ -18,6 +18,15 @@
 
 namespace handloco::app {
 
+// With --watch: whether `path` is a directory of maps (the app starts with none: the
+// watch brings each one) rather than one map file to load now. A path that does not
+// exist is an InputError before anything is loaded or written.
+inline bool watched_directory(const std::filesystem::path& path, bool watch) {
+  if (!watch) return false;
+  if (!std::filesystem::exists(path)) throw InputError(path.string(), 0, "--watch: no such file or directory");
+  return std::filesystem::is_directory(path);
+}
+
 struct CollisionMap {
   std::shared_ptr<const PointIndex> index;
   double build_s = 0.0;  // the index's build time, for the log line

@@ -22,6 +22,7 @@
 #include "command.hpp"
 #include "handloco/io/atomic_file.hpp"
 #include "handloco/render/cloud_loader.hpp"
+#include "handloco/vulkan/live_map.hpp"
 #include "handloco/vulkan/replay_frames.hpp"
 
 extern char** environ;
@@ -33,6 +34,7 @@ struct ReplayRenderFlags {
   int every = 15;
   std::string size = "640x360";
   std::filesystem::path cloud = "assets/scenes/warehouse.ply";  // replay's --cloud, when given
+  bool watched_dir = false;  // --watch on a directory: start empty, the watch brings the maps
   float voxel = 0.0f;
   std::filesystem::path video;
 };
@@ -150,15 +152,18 @@ class ReplayRender {
     options.dir = f.dir;
     options.every = f.every;
     parse_replay_size(f.size, &options.width, &options.height);
-    const render::PointCloud cloud = render::load_point_cloud(f.cloud, {f.voxel});
+    const render::PointCloud cloud =
+        f.watched_dir ? render::PointCloud{} : render::load_point_cloud(f.cloud, {f.voxel});
     std::error_code error;
     std::filesystem::create_directories(f.dir, error);
     if (error) throw std::runtime_error(f.dir.string() + ": cannot create the frame directory: " + error.message());
     renderer_ = std::make_unique<vulkan::Renderer>();
     renderer_->set_cloud(cloud);
-    points_ = cloud.size();
     writer_ = std::make_unique<vulkan::ReplayFrameWriter>(*renderer_, options);
   }
+
+  // For --watch (handloco/vulkan/live_map.hpp), which swaps the clouds it draws.
+  vulkan::Renderer& renderer() { return *renderer_; }
 
   std::function<void(const ReplayStep&)> hook() {
     return [this](const ReplayStep& step) { (*writer_)(step); };
@@ -166,7 +171,7 @@ class ReplayRender {
 
   void finish() {
     std::cout << "replay: rendered " << writer_->files().size() << " frames (every " << flags_.every << ", "
-              << flags_.size << ", " << points_ << " points on " << renderer_->device_name() << ") -> "
+              << flags_.size << ", " << renderer_->point_count() << " points on " << renderer_->device_name() << ") -> "
               << flags_.dir.string() << '\n';
     if (flags_.video.empty()) return;
     encode_video(*writer_, flags_);
@@ -177,7 +182,6 @@ class ReplayRender {
   ReplayRenderFlags flags_;
   std::unique_ptr<vulkan::Renderer> renderer_;
   std::unique_ptr<vulkan::ReplayFrameWriter> writer_;
-  std::size_t points_ = 0;
 };
 
 }  // namespace handloco::app

@@ -35,7 +35,7 @@ cli_case(replay_missing_model EXIT 1 STDERR "no_such_model\\.json" ARGS replay
   --capture ${fixtures}/session.capture.csv --model ${fixtures}/no_such_model.json --out <out>/missing)
 cli_case(replay_bad_quaternion EXIT 1 STDERR "bad_quaternion\\.capture\\.csv:[0-9]+: .*quaternion" ARGS replay
   --capture ${fixtures}/bad_quaternion.capture.csv --model ${fixtures}/model.json --out <out>/bad)
-cli_case(replay_runs EXIT 0 STDOUT "144 frames of the right hand"
+cli_case(replay_runs EXIT 0 STDOUT "144 frames of the right hand.*operator: [0-9.e+-]+ s arm raised, 0 homes, 0 collisions"
   FILES <out>/ok/trajectory.csv <out>/ok/summary.json
   ARGS replay --capture ${fixtures}/session.capture.csv --model ${fixtures}/model.json --out <out>/ok)
 cli_case(replay_left_has_no_frames EXIT 1 STDERR "no frames of the left hand" ARGS replay
@@ -282,9 +282,19 @@ if(HANDLOCO_WITH_RENDER)
   # nearer its points than the 0.25 m radius; the positions are checked in
   # CollisionPipe.DemoWithFiveTimesTheGainStopsInFrontOfTheWallAndPassesItWithoutTheMap).
   cli_case(replay_cloud_wall EXIT 0
-    STDOUT "map .*wall\\.ply: [0-9]+ points, indexed in .*collision: [1-9][0-9]* frames limited, min clearance 0\\.25"
+    STDOUT "map .*wall\\.ply: [0-9]+ points, indexed in .*operator: [0-9.e+-]+ s arm raised, 0 homes, [1-9][0-9]* collisions.*collision: [1-9][0-9]* frames limited, min clearance 0\\.25"
     FILES <out>/wall/summary.json
     ARGS replay ${demo_args} --config ${fixtures}/gain5.json --cloud ${fixtures}/wall.ply --out <out>/wall)
+  # Orbit: in the bundled warehouse the demo's pointing aims at a shelf 3.9 m ahead and the turn
+  # pivots about the point it picks (the wall fixture is behind the fingertip by then); the
+  # geometry is checked in OrbitPipe.* and XrGraphics.WithAMapTheOrbitTargetIsPickedDrawnAndAsInReplay.
+  cli_case(replay_cloud_orbit EXIT 0 STDOUT "orbit: 1 picked target\\(s\\) turned about"
+    FILES <out>/orbit/trajectory.csv
+    ARGS replay ${demo_args} --rotation-pivot pointed --cloud ${PROJECT_SOURCE_DIR}/assets/scenes/warehouse.ply
+         --out <out>/orbit)
+  cli_case(replay_orbit_needs_a_map EXIT 0 STDERR "rotation pivot 'pointed' needs a map \\(--cloud\\)"
+    FILES <out>/no_map/trajectory.csv
+    ARGS replay ${demo_args} --rotation-pivot pointed --out <out>/no_map)
   cli_case(replay_cloud_collision_off EXIT 0 STDOUT "wall\\.ply: [0-9]+ points.*\\(locomotion\\.collision off\\)"
     FILES <out>/off/summary.json
     ARGS replay ${demo_args} --config ${fixtures}/gain5_no_collision.json --cloud ${fixtures}/wall.ply --out <out>/off)

@@ -6,9 +6,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <chrono>
 #include <cstdlib>
+#include <fstream>
+#include <functional>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "handloco/io/png.hpp"
@@ -170,6 +176,201 @@ TEST(XrGraphics, AGuidedRecordingShowsItsPromptsInBothEyes) {
     EXPECT_EQ(pixels_of(fist, Rgb{120, 170, 255}, eye * 160, eye * 160 + 160), 0) << "eye " << eye;
     EXPECT_GT(pixels_of(relax, Rgb{120, 170, 255}, eye * 160, eye * 160 + 160), 30) << "eye " << eye;
   }
+}
+
+// A room of points about the demo's start (walls 3 m away, floor and ceiling, 5 cm
+// apart, as ASCII PLY, in `color`): whatever the demo's finger points at, it hits a wall.
+fs::path write_room(const fs::path& path, Rgb color = Rgb{255, 255, 255}) {
+  std::vector<std::array<float, 3>> points;
+  const auto face = [&](int axis, float at) {
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    const float lo[3] = {-3.0f, 0.0f, -3.0f}, hi[3] = {3.0f, 3.0f, 3.0f};
+    for (float a = lo[u]; a <= hi[u]; a += 0.05f) {
+      for (float b = lo[v]; b <= hi[v]; b += 0.05f) {
+        std::array<float, 3> p{};
+        p[static_cast<std::size_t>(axis)] = at;
+        p[static_cast<std::size_t>(u)] = a;
+        p[static_cast<std::size_t>(v)] = b;
+        points.push_back(p);
+      }
+    }
+  };
+  for (float at : {-3.0f, 3.0f}) face(0, at), face(2, at);
+  for (float at : {0.0f, 3.0f}) face(1, at);
+  fs::create_directories(path.parent_path());
+  std::ofstream ply(path);
+  ply << "ply\nformat ascii 1.0\nelement vertex " << points.size()
+      << "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\nproperty uchar green"
+         "\nproperty uchar blue\nend_header\n";
+  for (const auto& p : points) {
+    ply << p[0] << ' ' << p[1] << ' ' << p[2] << ' ' << int{color.r} << ' ' << int{color.g} << ' ' << int{color.b}
+        << '\n';
+  }
+  return path;
+}
+
+// Issue 14's xr test with a map: the orbit target is picked in the live app as in replay,
+// drawn in both eyes (the cyan marker), and the trajectory with it equals replay's.
+TEST(XrGraphics, WithAMapTheOrbitTargetIsPickedDrawnAndAsInReplay) {
+  const fs::path dir = work_dir() / "graphics-orbit-inputs";  // run_xr makes "graphics-orbit" afresh
+  const fs::path room = write_room(dir / "room.ply");
+  std::ofstream(dir / "pointed.json") << R"({"locomotion": {"rotation_pivot": "pointed"}})" << '\n';
+  const std::vector<std::string> args = {"--cloud", room.string(), "--config", (dir / "pointed.json").string()};
+  std::vector<std::string> xr_args = args;
+  xr_args.insert(xr_args.end(), {"--voxel", "0.05", "--vk-validation"});
+  const RunResult r = run_xr("graphics-orbit", graphics_env(dir / "frames", 150), xr_args, /*headless=*/false);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  expect_validated_clean(r);
+  EXPECT_EQ(count(r.err, "Vulkan validation"), 0u) << r.err;
+  // The rows with a target are the rotation rows (the demo points 9-14 s in), all one point.
+  const auto rows = read_csv(work_dir() / "graphics-orbit" / "out" / "trajectory.csv");
+  std::size_t with_target = 0;
+  std::string first;
+  for (const auto& row : rows) {
+    ASSERT_EQ(row.size(), 19u);
+    if (row[16].empty()) continue;
+    EXPECT_EQ(row[6], "rotation");
+    const std::string point = row[16] + "," + row[17] + "," + row[18];
+    if (first.empty()) first = point;
+    EXPECT_EQ(point, first);
+    ++with_target;
+  }
+  EXPECT_GT(with_target, 100u);
+  // Frame 600 (13.3 s, rotating): the marker in each eye.
+  const RgbImage frame = read_png_rgb(dir / "frames" / "frame_000600.png");
+  for (int eye = 0; eye < 2; ++eye) {
+    EXPECT_GT(pixels_of(frame, Rgb{0, 220, 255}, eye * 96, eye * 96 + 96), 10) << "eye " << eye;
+  }
+  // Frame 150 (3.3 s, translating): no target, no marker.
+  EXPECT_EQ(pixels_of(read_png_rgb(dir / "frames" / "frame_000150.png"), Rgb{0, 220, 255}, 0, 192), 0);
+  expect_same_trajectory(work_dir() / "graphics-orbit" / "out" / "trajectory.csv",
+                         replay("graphics-orbit", kDemo, args), 1'000'000'000);
+}
+
+// Lit points of a room drawn in one colour: EDL and distance shade them, so what counts
+// is the hue (the channel well above the other two), not the exact colour.
+enum class Hue { Red, Green };
+int pixels_of_hue(const RgbImage& image, Hue hue) {
+  int n = 0;
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) {
+      const Rgb p = image.at(x, y);
+      const int main = hue == Hue::Red ? p.r : p.g, other = hue == Hue::Red ? p.g : p.r;
+      n += main > 80 && main > 2 * other && main > 2 * p.b ? 1 : 0;
+    }
+  }
+  return n;
+}
+
+// Issue 15's acceptance test: a running `handloco xr --watch` against the replay
+// runtime (paced in real time) picks up a map dropped into the watched directory and
+// draws it from the next frame on, and the frame that swaps it in is not late.
+std::vector<fs::path> sorted_pngs(const fs::path& dir) {
+  std::vector<fs::path> files;
+  std::error_code error;  // a directory not made yet holds none
+  for (const auto& entry : fs::directory_iterator(dir, error)) {
+    if (entry.path().extension() == ".png") files.push_back(entry.path());  // not write_png's .tmp
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+bool newest_shows_red(const std::vector<fs::path>& pngs) {
+  return !pngs.empty() && pixels_of_hue(read_png_rgb(pngs.back()), Hue::Red) > 100;
+}
+
+// The robot's next map, dropped as a careful writer leaves it (a temporary name, renamed)
+// once the frames written so far satisfy `ready` (checked every 20 ms, for at most 60 s):
+// the drop follows what was drawn, however slowly a busy machine runs. Returns how many
+// frames had been written then, each drawn before the drop.
+std::size_t drop_map_when(const fs::path& frames, const fs::path& map, Rgb color,
+                          const std::function<bool(const std::vector<fs::path>&)>& ready) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  std::vector<fs::path> pngs = sorted_pngs(frames);
+  while (!ready(pngs) && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    pngs = sorted_pngs(frames);
+  }
+  write_room(fs::path(map.string() + ".tmp"), color);
+  fs::rename(map.string() + ".tmp", map);
+  return pngs.size();
+}
+
+// `handloco xr --watch` with graphics: a map dropped into the watched directory mid-session
+// is swapped in and drawn; the frame work at the swap is reported (xr's frame-work line; how
+// late a swap frame is, is measured by bench/live-map/swap-check, not asserted here).
+TEST(XrGraphics, AMapDroppedIntoTheWatchedDirectoryIsDrawn) {
+  const fs::path maps = work_dir() / "watch-inputs" / "maps";
+  const fs::path frames = work_dir() / "watch-frames";
+  fs::create_directories(maps);
+  const Rgb red{230, 40, 40}, green{40, 220, 60};
+  write_room(maps / "0001.ply", red);
+  Env env = graphics_env(frames, 9);
+  env["HANDLOCO_REPLAY_CAPTURE"] = session_capture().string();  // 4 s
+  env["HANDLOCO_REPLAY_PACE"] = "realtime";                   // 45 Hz: a PNG every 0.2 s
+  // The first map is taken by the watcher too (after its settle time): drop the next once it is drawn.
+  std::size_t before = 0;
+  std::thread robot([&] { before = drop_map_when(frames, maps / "0002.ply", green, newest_shows_red); });
+  const RunResult r = run_xr("graphics-watch", env, {"--cloud", maps.string(), "--watch", "--vk-validation"},
+                             /*headless=*/false);
+  robot.join();
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  expect_validated_clean(r);
+  EXPECT_EQ(count(r.err, "Vulkan validation"), 0u) << r.err;
+  EXPECT_EQ(count(r.err, "cloud: "), 2u) << r.err;  // the first map, then the dropped one
+  EXPECT_NE(r.err.find("0002.ply (load "), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("xr: 2 map swap(s)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("worst at a swap "), std::string::npos) << r.out;
+  // The last frame written before the drop shows the red room, the last one only the green one.
+  const std::vector<fs::path> files = sorted_pngs(frames);
+  ASSERT_GT(before, 0u);
+  ASSERT_GT(files.size(), before);
+  const RgbImage early = read_png_rgb(files[before - 1]);
+  const RgbImage late = read_png_rgb(files.back());
+  EXPECT_GT(pixels_of_hue(early, Hue::Red), 100);
+  EXPECT_EQ(pixels_of_hue(early, Hue::Green), 0);
+  EXPECT_GT(pixels_of_hue(late, Hue::Green), 100);
+  EXPECT_EQ(pixels_of_hue(late, Hue::Red), 0);
+  std::printf("%s", r.out.c_str());
+}
+
+// `handloco replay --render --watch --realtime`: the same live map in the offline replay,
+// the capture stepped at its own pace; a map dropped into the watched directory 3 s in
+// is drawn (and collided with) from the next step.
+TEST(ReplayWatch, AMapDroppedIntoTheWatchedDirectoryIsDrawnFromTheNextStep) {
+  const fs::path maps = work_dir() / "replay-watch-inputs" / "maps";
+  fs::create_directories(maps);
+  const Rgb red{230, 40, 40}, green{40, 220, 60};
+  write_room(maps / "0001.ply", red);
+  const fs::path frames = work_dir() / "replay-watch" / "frames";
+  const fs::path capture = work_dir() / "replay-watch-inputs" / "eight.capture.csv";
+  ASSERT_EQ(run({kHandloco, "synth", "--sequence", "8", "--seed", "3", "--rate", "72", "--out", capture.string()}, {},
+                (work_dir() / "replay-watch-inputs").string())
+                .exit_code,
+            0);
+  // Once the 3 s frame is written (files 0..18 at steps 0, 12, ..., 216; the replay's clock
+  // starts with its Vulkan device, whenever that is ready) and the first map is drawn.
+  std::size_t before = 0;
+  std::thread robot([&] {
+    before = drop_map_when(frames, maps / "0002.ply", green,
+                           [](const std::vector<fs::path>& pngs) { return pngs.size() >= 19 && newest_shows_red(pngs); });
+  });
+  const fs::path out = work_dir() / "replay-watch";
+  const RunResult r = run({kHandloco, "replay", "--capture", capture.string(), "--model", kModel, "--out",
+                           (out / "out").string(), "--cloud", maps.string(), "--watch", "--realtime", "--render",
+                           frames.string(), "--every", "12", "--size", "96x64"},
+                          {{"VK_ICD_FILENAMES", std::string(HANDLOCO_LAVAPIPE_ICD)}}, out.string());
+  robot.join();
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_EQ(count(r.err, "cloud: "), 2u) << r.err;
+  EXPECT_NE(r.err.find("0002.ply (load "), std::string::npos) << r.err;
+  const std::vector<fs::path> files = sorted_pngs(frames);
+  ASSERT_EQ(files.size(), 48u);  // 576 steps of the 8 s session at 72 Hz, every 12th
+  // Before the drop the first map; at the end only the green one.
+  ASSERT_GE(before, 19u);
+  EXPECT_GT(pixels_of_hue(read_png_rgb(files[before - 1]), Hue::Red), 100);
+  EXPECT_EQ(pixels_of_hue(read_png_rgb(files[before - 1]), Hue::Green), 0);
+  EXPECT_EQ(pixels_of_hue(read_png_rgb(files.back()), Hue::Red), 0);
 }
 
 TEST(XrGraphics, AMissingCloudIsAClearError) {

@@ -53,8 +53,29 @@ TEST(XrHeadless, TrajectoryEqualsReplayAtTheCapturesRate) {
   expect_validated_clean(r);
   EXPECT_NE(r.out.find("xr: 288 frames from 'handloco replay runtime'"), std::string::npos) << r.out;
   // synth starts at t = 0; XrTime must be positive, so the runtime starts it at 1 s.
-  expect_same_trajectory(work_dir() / "same_as_replay/out/trajectory.csv", replay("same_as_replay", capture),
-                         1'000'000'000);
+  const fs::path reference = replay("same_as_replay", capture);
+  expect_same_trajectory(work_dir() / "same_as_replay/out/trajectory.csv", reference, 1'000'000'000);
+  expect_same_summary(work_dir() / "same_as_replay/out/summary.json", reference.parent_path() / "summary.json");
+}
+
+TEST(XrHeadless, SummaryHasTheOperatorMeasures) {
+  const RunResult r = run_xr("summary", xr_env(kDemo));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("summary.json"), std::string::npos) << r.out;
+  const nlohmann::json s = read_json(work_dir() / "summary/out/summary.json");
+  EXPECT_EQ(s["frames"].get<std::size_t>(), read_csv(work_dir() / "summary/out/trajectory.csv").size());
+  // The demo engages both modes; each second is one mode's, and the raised arm's within the engaged ones.
+  const double engaged = s["seconds_per_mode"]["translation"].get<double>() + s["seconds_per_mode"]["rotation"].get<double>();
+  EXPECT_GT(engaged, 1.0);
+  EXPECT_NEAR(engaged + s["seconds_per_mode"]["fixed"].get<double>(), s["duration_s"].get<double>(), 1e-6);
+  EXPECT_GE(s["arm_raised_s"].get<double>(), 0.0);
+  EXPECT_LE(s["arm_raised_s"].get<double>(), engaged + 1e-9);
+  EXPECT_EQ(s["collisions"].get<int>(), 0);  // no map
+  EXPECT_TRUE(s["homes"].is_number_integer());
+  EXPECT_TRUE(s["false_activations"].is_null());  // no labels live
+  EXPECT_EQ(s["runtime"], "handloco replay runtime");
+  EXPECT_FALSE(s["interrupted"].get<bool>());
+  EXPECT_FALSE(fs::exists(work_dir() / "summary/out/summary.json.tmp"));
 }
 
 TEST(XrHeadless, AGivenCloudIsTheCollisionMapAsInReplay) {
@@ -88,7 +109,19 @@ TEST(XrHeadless, AGivenCloudIsTheCollisionMapAsInReplay) {
   const fs::path trajectory = work_dir() / "collision/out/trajectory.csv";
   // The eye (0.25 m about the head) stays out of the wall; the view's origin is near the head.
   EXPECT_GT(most_forward_z(trajectory), handloco::test::kWallZ + 0.15);
-  expect_same_trajectory(trajectory, replay("collision", kDemo, walled), 1'000'000'000);
+  const fs::path reference = replay("collision", kDemo, walled);
+  expect_same_trajectory(trajectory, reference, 1'000'000'000);
+  // Both count the demo's stop at the wall as a collision, the same ones.
+  expect_same_summary(work_dir() / "collision/out/summary.json", reference.parent_path() / "summary.json");
+  EXPECT_GE(read_json(work_dir() / "collision/out/summary.json")["collisions"].get<int>(), 1);
+  EXPECT_EQ(read_json(work_dir() / "collision_free/out/summary.json")["collisions"].get<int>(), 0);
+}
+
+TEST(XrHeadless, WatchingAMissingPathIsAClearError) {
+  const RunResult r = run_xr("watch_missing", xr_env(kDemo), {"--cloud", (work_dir() / "no_maps").string(), "--watch"});
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find("no_maps: --watch: no such file or directory"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(work_dir() / "watch_missing" / "out" / "trajectory.csv"));
 }
 
 TEST(XrHeadless, SessionLifecycleEndsCleanlyAtEndOfCapture) {
@@ -245,6 +278,10 @@ TEST(XrInterrupted, SigintAndSigtermEndTheSessionAndCommitEveryFrame) {
     EXPECT_LT(rows.size(), 2u * 45 * 10);
     const auto trajectory = read_csv(work_dir() / (signal == SIGINT ? "sigint" : "sigterm") / "out/trajectory.csv");
     EXPECT_EQ(trajectory.size(), rows.size() / 2);
+    // summary.json is committed on the same path, over the same frames.
+    const nlohmann::json summary = read_json(work_dir() / (signal == SIGINT ? "sigint" : "sigterm") / "out/summary.json");
+    EXPECT_EQ(summary["frames"].get<std::size_t>(), trajectory.size());
+    EXPECT_TRUE(summary["interrupted"].get<bool>());
     expect_validated_clean(i.run);
   }
 }

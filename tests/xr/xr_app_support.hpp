@@ -1,7 +1,8 @@
 #pragma once
 // Shared by the tests that run the real `handloco xr` (test_xr_headless.cpp,
 // test_xr_graphics.cpp): the environment that points the loader at the replay
-// runtime with core validation, running the binary, and comparing trajectories.
+// runtime with core validation, running the binary, and comparing trajectories
+// and summaries.
 
 #include <gtest/gtest.h>
 
@@ -14,6 +15,8 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "support/test_output.hpp"
 #include "xr_run.hpp"
@@ -89,19 +92,21 @@ inline std::vector<std::vector<std::string>> read_csv(const fs::path& path) {
 }
 
 // Same frames (t_ns shifted by the runtime's constant offset), same hand,
-// gesture and mode, probabilities and view poses within 1e-5.
+// gesture, mode, collision and home flags, probabilities, view poses and orbit
+// targets within 1e-5.
 inline void expect_same_trajectory(const fs::path& xr, const fs::path& reference, std::int64_t expected_offset) {
+  constexpr std::size_t kColumns = 19;  // kTrajectoryHeader's
   const auto a = read_csv(xr);
   const auto b = read_csv(reference);
   ASSERT_EQ(a.size(), b.size()) << xr << " vs " << reference;
   ASSERT_FALSE(a.empty());
   for (std::size_t i = 0; i < a.size(); ++i) {
-    ASSERT_EQ(a[i].size(), 14u);
-    ASSERT_EQ(b[i].size(), 14u);
+    ASSERT_EQ(a[i].size(), kColumns);
+    ASSERT_EQ(b[i].size(), kColumns);
     EXPECT_EQ(std::stoll(a[i][0]) - std::stoll(b[i][0]), expected_offset) << "row " << i;
-    for (std::size_t c : {1u, 2u, 6u}) EXPECT_EQ(a[i][c], b[i][c]) << "row " << i << " column " << c;
-    for (std::size_t c = 3; c < 14; ++c) {
-      if (c == 6) continue;
+    for (std::size_t c : {1u, 2u, 6u, 14u, 15u}) EXPECT_EQ(a[i][c], b[i][c]) << "row " << i << " column " << c;
+    for (std::size_t c = 3; c < kColumns; ++c) {
+      if (c == 6 || c == 14 || c == 15) continue;
       if (b[i][c].empty()) {
         EXPECT_TRUE(a[i][c].empty()) << "row " << i << " column " << c;
         continue;
@@ -110,6 +115,29 @@ inline void expect_same_trajectory(const fs::path& xr, const fs::path& reference
       EXPECT_NEAR(std::stod(a[i][c]), std::stod(b[i][c]), 1e-5) << "row " << i << " column " << c;
     }
   }
+}
+
+inline nlohmann::json read_json(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open " + path.string());
+  return nlohmann::json::parse(in);
+}
+
+// xr's summary.json against replay's of the same capture: the same time per
+// mode (the runtime's time offset cancels) and the same counted events; the
+// label-based keys null in xr (no labels live).
+inline void expect_same_summary(const fs::path& xr, const fs::path& reference) {
+  const nlohmann::json a = read_json(xr);
+  const nlohmann::json b = read_json(reference);
+  for (const char* mode : {"fixed", "translation", "rotation"}) {
+    EXPECT_NEAR(a["seconds_per_mode"][mode].get<double>(), b["seconds_per_mode"][mode].get<double>(), 1e-6) << mode;
+  }
+  EXPECT_NEAR(a["arm_raised_s"].get<double>(), b["arm_raised_s"].get<double>(), 1e-6);
+  for (const char* key : {"frames", "mode_switches", "collisions", "collision_limited_frames", "homes"}) {
+    EXPECT_EQ(a[key], b[key]) << key;
+  }
+  EXPECT_TRUE(a["false_activations"].is_null());
+  EXPECT_TRUE(a["false_activations_per_min"].is_null());
 }
 
 inline std::size_t count(const std::string& text, const std::string& what) {

@@ -12,20 +12,28 @@
 // step's view into the swapchain, submitted as one projection layer.
 // STOPPING -> IDLE -> READY (the headset taken off and put back on) begins the
 // session again; the pipe carries on (the gap is a tracking loss to it).
+// trajectory.csv and summary.json are committed however the loop ends
+// (the capture's end, SIGINT/SIGTERM, a lost session).
 
 #include "handloco/xr/xr_app.hpp"
 
 #include <openxr/openxr_reflection.h>
 
+#include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <thread>
+#include <vector>
 
+#include "handloco/io/atomic_file.hpp"
 #include "handloco/io/capture_writer.hpp"
 #include "handloco/io/input_error.hpp"
+#include "handloco/replay/replay_metrics.hpp"
 #include "handloco/replay/trajectory_writer.hpp"
+#include "handloco/vulkan/live_map.hpp"
 #include "xr_check.hpp"
 #include "xr_eye_renderer.hpp"
 #include "xr_swapchain.hpp"
@@ -130,6 +138,41 @@ struct GuidedRecording {
   }
 };
 
+// The middle value (the upper of the two middle ones for an even count); values is a copy.
+double median_of(std::vector<double> values) {
+  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), middle, values.end());
+  return *middle;
+}
+
+// The app's work per frame, for the result's frame-time figures.
+struct FrameTimes {
+  std::vector<double> ms;
+  std::vector<double> swap_ms;
+  double worst_loading_ms = 0.0;
+  std::size_t last_swap = 0;  // index into ms of the last swap frame
+  void add(double frame_ms, bool swapped, bool loading) {
+    if (swapped) {
+      swap_ms.push_back(frame_ms);
+      last_swap = ms.size();
+    }
+    ms.push_back(frame_ms);
+    if (loading) worst_loading_ms = std::max(worst_loading_ms, frame_ms);
+  }
+  void report(XrAppResult& result) const {
+    if (ms.empty()) return;
+    result.worst_frame_ms = *std::max_element(ms.begin(), ms.end());
+    result.median_frame_ms = median_of(ms);
+    result.swap_frame_ms = swap_ms;
+    if (!swap_ms.empty()) result.worst_swap_frame_ms = *std::max_element(swap_ms.begin(), swap_ms.end());
+    result.worst_loading_frame_ms = worst_loading_ms;
+    if (!swap_ms.empty() && last_swap + 1 < ms.size()) {
+      // The frames after the last swap draw the new map: what its swap frame compares with.
+      result.median_after_swap_ms = median_of({ms.begin() + static_cast<std::ptrdiff_t>(last_swap) + 1, ms.end()});
+    }
+  }
+};
+
 }  // namespace
 
 XrAppResult run_xr_app(const GestureModel& model, const XrAppOptions& options) {
@@ -138,6 +181,8 @@ XrAppResult run_xr_app(const GestureModel& model, const XrAppOptions& options) {
   std::filesystem::create_directories(options.out_dir, error);
   if (error) throw InputError(options.out_dir.string(), 0, "cannot create output directory: " + error.message());
   TrajectoryWriter trajectory(options.out_dir / "trajectory.csv", model.classes);
+  // summary.json as replay's: live frames carry no labels, so the label-based keys are null.
+  ReplayMetrics metrics(model.classes);
 
   Instance instance(options.headless);
   XrAppResult result;
@@ -151,6 +196,14 @@ XrAppResult run_xr_app(const GestureModel& model, const XrAppOptions& options) {
     std::cerr << "handloco xr: drawing " << graphics->points() << " points on " << result.graphics << '\n';
   }
   std::optional<CaptureWriter> recording;
+  // --watch: the map follows the file or directory (live_map.hpp); a watched file is
+  // loaded already (the renderer's and the collision map), a directory starts empty.
+  std::optional<vulkan::LiveMap> live;
+  if (options.watch) {
+    live.emplace(vulkan::LiveMapOptions{options.cloud, options.voxel_m, options.pipeline.collision.enabled},
+                 graphics ? &graphics->renderer() : nullptr);
+  }
+  FrameTimes frame_times;
 
   LoopState loop;
   install_stop_signals();
@@ -202,6 +255,12 @@ XrAppResult run_xr_app(const GestureModel& model, const XrAppOptions& options) {
       }
       auto begin_info = xr_struct<XrFrameBeginInfo>(XR_TYPE_FRAME_BEGIN_INFO);
       HANDLOCO_XR_CHECK(xrBeginFrame(session.handle(), &begin_info));
+      // The app's own work on this frame, from xrBeginFrame to xrEndFrame (the runtime's
+      // pacing and compositing are not the app's).
+      const auto work_start = std::chrono::steady_clock::now();
+      // A new map goes in between two frames, before this frame's step and draw.
+      const bool swapped = live && live->swap_into(pipeline);
+      result.map_swaps += swapped ? 1 : 0;
       const XrTime time = frame_state.predictedDisplayTime;
 
       if (loop.state == XR_SESSION_STATE_FOCUSED) {
@@ -217,6 +276,7 @@ XrAppResult run_xr_app(const GestureModel& model, const XrAppOptions& options) {
         input.head = head ? &*head : nullptr;
         last_step = pipeline.step(input);
         trajectory.write(time, last_step.hand, last_step);
+        metrics.add(time, last_step, std::nullopt);
         ++result.frames;
         if (guided) {
           cue = guided->cue(time);
@@ -257,6 +317,8 @@ XrAppResult run_xr_app(const GestureModel& model, const XrAppOptions& options) {
           ++result.frames_rendered;
         }
       }
+      frame_times.add(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - work_start).count(),
+                      swapped, live && live->loading());
       HANDLOCO_XR_CHECK(xrEndFrame(session.handle(), &end_info));
     }
     result.sessions_begun = loop.sessions_begun;
@@ -268,9 +330,17 @@ XrAppResult run_xr_app(const GestureModel& model, const XrAppOptions& options) {
   }
 
   // Outputs up to the end (or the loss) are kept.
+  frame_times.report(result);
   result.session_lost = loop.lost;
   if (graphics) result.validation_messages = graphics->validation_messages();
   trajectory.commit();
+  nlohmann::json summary = metrics.summary();
+  summary["runtime"] = result.runtime;
+  summary["model"] = options.model.string();
+  summary["feature_set"] = model.feature_set;
+  summary["interrupted"] = result.interrupted;
+  summary["session_lost"] = result.session_lost;
+  write_file_atomically(options.out_dir / "summary.json", summary.dump(2) + "\n");
   if (recording) recording->commit();
   return result;
 }

@@ -1,6 +1,7 @@
 #include "xr_eye_renderer.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <cmath>
 #include <iostream>
 #include <stdexcept>
@@ -9,6 +10,7 @@
 #include "handloco/render/cloud_loader.hpp"
 #include "handloco/vulkan/external_device.hpp"
 #include "handloco/vulkan/hand_overlay.hpp"
+#include "handloco/vulkan/target_marker.hpp"
 #include "handloco/vulkan/replay_frames.hpp"  // isometry
 #include "handloco/vulkan/text_dots.hpp"
 #include "xr_check.hpp"
@@ -88,7 +90,11 @@ EyeRenderer::EyeRenderer(const Instance& instance, const XrAppOptions& options) 
     ++*messages;
   };
   renderer_ = std::make_unique<vulkan::Renderer>(renderer_options);
-  if (!options.cloud.empty()) renderer_->set_cloud(render::load_point_cloud(options.cloud, {options.voxel_m}));
+  // A watched directory starts as an empty world: its maps come from the watch (live_map.hpp).
+  const bool watched_dir = options.watch && std::filesystem::is_directory(options.cloud);
+  if (!options.cloud.empty() && !watched_dir) {
+    renderer_->set_cloud(render::load_point_cloud(options.cloud, {options.voxel_m}));
+  }
 }
 
 XrGraphicsBindingVulkan2KHR EyeRenderer::binding() const { return graphics_binding(vulkan::device_handles(*renderer_)); }
@@ -112,6 +118,7 @@ void EyeRenderer::render(EyeSwapchain& swapchain, XrSpace tracking, const Locate
   desc.other_hand = vulkan::make_hand_overlay(other, Mode::Fixed, world_from_tracking);
   desc.other_hand->color = kOtherHandColor;
   if (prompt != nullptr) desc.text = prompt_overlay(*prompt, eyes, world_from_tracking, desc.height);
+  if (step.orbit_target) desc.marker = vulkan::make_target_marker(step.orbit_target->cast<float>());
 
   const VkImage image = swapchain.acquire();
   try {

@@ -56,6 +56,8 @@ class EyeRenderer {
   XrGraphicsBindingVulkan2KHR binding() const;
   std::string device_name() const { return renderer_->device_name(); }
   std::size_t points() const { return renderer_->point_count(); }
+  // For the live map (handloco/vulkan/live_map.hpp), which prepares and swaps its clouds.
+  vulkan::Renderer& renderer() { return *renderer_; }
   std::int64_t validation_messages() const { return messages_->load(); }
 
   // Draws this frame's eyes (the locomotion hand in its mode's colour, the other hand

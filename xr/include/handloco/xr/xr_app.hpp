@@ -2,7 +2,8 @@
 // `handloco xr`: the live per-frame pipe on an OpenXR runtime (a headset's, or
 // xr/replay_runtime serving a recording). Each frame: both hands
 // (XR_EXT_hand_tracking) and the head at the predicted display time ->
-// Pipeline::step -> one trajectory.csv row, as `handloco replay` writes them.
+// Pipeline::step -> one trajectory.csv row, as `handloco replay` writes them;
+// at the end summary.json, replay's measures (no labels live: those keys are null).
 //
 // No OpenXR type shows here: the app links handloco::xr and stays loader-agnostic.
 
@@ -10,6 +11,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "handloco/learn/label_schedule.hpp"
 #include "handloco/pipe/model_file.hpp"
@@ -19,7 +21,7 @@ namespace handloco::xr {
 
 struct XrAppOptions {
   std::filesystem::path model;   // for messages
-  std::filesystem::path out_dir; // DIR/trajectory.csv
+  std::filesystem::path out_dir; // DIR/trajectory.csv, DIR/summary.json
   std::filesystem::path record;  // empty: no recording; else a capture CSV v1 of both hands + head
   bool headless = false;         // XR_MND_headless: no graphics, nothing shown (the pipe and outputs only)
   PipelineParams pipeline;       // config over default_config()
@@ -29,6 +31,10 @@ struct XrAppOptions {
   // Graphics sessions (XR_KHR_vulkan_enable2): the scene and how it is drawn.
   std::filesystem::path cloud;   // PLY or PCD; empty: an empty world (the hands and the vignette only)
   float voxel_m = 0.0f;          // > 0: voxel-downsample the cloud first
+  // --watch: `cloud` (a file or a directory) is followed while the session runs and
+  // each new complete map replaces the drawn one and the collision map (live_map.hpp);
+  // with a directory the session starts with an empty world until the first map.
+  bool watch = false;
   float point_radius_m = 0.01f;
   bool edl = true;               // eye-dome lighting
   bool vk_validation = false;    // VK_LAYER_KHRONOS_validation on; every message is printed and counted
@@ -50,6 +56,15 @@ struct XrAppResult {
   std::int64_t validation_messages = 0;  // Vulkan validation messages (with vk_validation)
   std::string graphics;                  // the Vulkan device drawn on; empty when headless
   bool guided_complete = false;          // --record-labelled ran its whole schedule
+  // The app's work per frame (from xrBeginFrame's return to xrEndFrame: step, swap,
+  // draw), to show that a map swap (--watch) makes no frame late.
+  std::int64_t map_swaps = 0;
+  double median_frame_ms = 0.0;
+  double worst_frame_ms = 0.0;
+  double worst_swap_frame_ms = 0.0;  // over the frames that swapped a map in
+  std::vector<double> swap_frame_ms;  // each of those frames, in order
+  double worst_loading_frame_ms = 0.0;  // over the frames drawn while the watch thread loaded a map
+  double median_after_swap_ms = 0.0;    // over the frames after the last swap (they draw its map)
 };
 
 // Runs until the session exits. Throws InputError for bad files and XrError

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "handloco/pipe/collision.hpp"
+#include "handloco/pipe/orbit.hpp"
 #include "handloco/pipe/point_index.hpp"
 
 namespace {
@@ -144,6 +145,25 @@ void BM_NearestPoint100kBruteForce(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_NearestPoint100kBruteForce)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+// Orbit (orbit.hpp): picking the pointed-at target, once per pointing onset, from eyes along
+// the walk aiming level in turning directions, 5 degree cone, 10 m range.
+void BM_OrbitPick10M(benchmark::State& state) {
+  const PointIndex& map = *big_map();
+  const auto views = walk(20'000);
+  std::size_t i = 0, hits = 0, picks = 0;
+  for (auto _ : state) {
+    const double heading = 0.37 * static_cast<double>(i);
+    const handloco::Ray ray{views[i].position, Eigen::Vector3d(std::cos(heading), -0.1, std::sin(heading)).normalized()};
+    const auto target = handloco::pick_target(map, ray, handloco::OrbitParams{});
+    hits += target ? 1 : 0;
+    ++picks;
+    benchmark::DoNotOptimize(target);
+    i = (i + 1) % views.size();
+  }
+  state.counters["hit_fraction"] = static_cast<double>(hits) / static_cast<double>(std::max<std::size_t>(picks, 1));
+}
+BENCHMARK(BM_OrbitPick10M)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 }  // namespace
 

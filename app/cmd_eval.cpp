@@ -1,5 +1,7 @@
 // handloco eval: a model's accuracy, per-class precision / recall / F1 and
-// confusion matrix on labelled capture files.
+// confusion matrix on labelled capture files; what it does at the gesture
+// filter's enter probability (false motions, misses); how well its
+// probabilities are calibrated (ECE, reliability diagram).
 
 #include <algorithm>
 #include <iostream>
@@ -8,11 +10,16 @@
 #include <vector>
 
 #include "command.hpp"
-#include "handloco/learn/dataset.hpp"
 #include "handloco/io/input_error.hpp"
-#include "handloco/learn/metrics.hpp"
-#include "handloco/pipe/model_file.hpp"
 #include "handloco/io/plot.hpp"
+#include "handloco/learn/calibration.hpp"
+#include "handloco/learn/dataset.hpp"
+#include "handloco/learn/metrics.hpp"
+#include "handloco/learn/operating_point.hpp"
+#include "handloco/learn/reliability_diagram.hpp"
+#include "handloco/pipe/config.hpp"
+#include "handloco/pipe/model_file.hpp"
+#include "handloco/pipe/pipeline.hpp"
 
 namespace handloco::app {
 
@@ -24,7 +31,18 @@ struct EvalOptions {
   bool json = false;
   bool salvage = false;
   std::optional<std::filesystem::path> confusion_png;
+  std::optional<std::filesystem::path> reliability_png;
+  double enter_probability = default_config().filter.enter_probability;
 };
+
+void write_plot(const RgbImage& image, const std::filesystem::path& path) {
+  if (path.has_parent_path()) {
+    std::error_code error;
+    std::filesystem::create_directories(path.parent_path(), error);
+    if (error) throw InputError(path.string(), 0, "cannot create its directory: " + error.message());
+  }
+  write_png(image, path);
+}
 
 int run_eval(const EvalOptions& o) {
   const GestureModel model = load_model(o.model);
@@ -34,25 +52,30 @@ int run_eval(const EvalOptions& o) {
                      "no usable labelled frames to evaluate in the " + std::to_string(o.data.size()) + " file(s)");
   }
 
+  const GestureClasses motion = GestureClasses::of(model, o.model.string());
   ConfusionMatrix confusion(model.classes.size());
+  OperatingPointCounter operating_point(model.classes, motion.fist, motion.pointing, o.enter_probability);
+  CalibrationCounter calibration;
   std::vector<float> probabilities(model.classes.size());
   for (std::size_t i = 0; i < data.frames(); ++i) {
     model.predict(data.features.col(static_cast<Eigen::Index>(i)).data(), probabilities.data());
-    const auto predicted =
-        static_cast<int>(std::max_element(probabilities.begin(), probabilities.end()) - probabilities.begin());
+    const auto top = std::max_element(probabilities.begin(), probabilities.end());
+    const auto predicted = static_cast<int>(top - probabilities.begin());
     confusion.add(data.labels[i], predicted);
+    operating_point.add(data.labels[i], probabilities);
+    calibration.add(*top, predicted == data.labels[i]);
   }
   const ClassificationReport report = classification_report(confusion, model.classes);
+  const Calibration calibrated = calibration.result();
 
   if (o.confusion_png) {
-    if (o.confusion_png->has_parent_path()) {
-      std::error_code error;
-      std::filesystem::create_directories(o.confusion_png->parent_path(), error);
-      if (error) throw InputError(o.confusion_png->string(), 0, "cannot create its directory: " + error.message());
-    }
-    write_png(plot::render_confusion_matrix(report.confusion, report.classes,
-                                            "confusion: " + o.model.filename().string()),
-              *o.confusion_png);
+    write_plot(plot::render_confusion_matrix(report.confusion, report.classes,
+                                             "confusion: " + o.model.filename().string()),
+               *o.confusion_png);
+  }
+  if (o.reliability_png) {
+    write_plot(render_reliability_diagram(calibrated, "reliability: " + o.model.filename().string()),
+               *o.reliability_png);
   }
 
   const nlohmann::json summary = data.summary();
@@ -64,13 +87,20 @@ int run_eval(const EvalOptions& o) {
     out["model"] = o.model.string();
     out["feature_set"] = model.feature_set;
     out["files"] = summary["files"];
+    out["operating_point"] = operating_point_to_json(operating_point.result());
+    out["calibration"] = calibration_to_json(calibrated);
     std::cout << out.dump() << '\n';
     return kExitOk;
   }
   std::cout << "eval: " << o.model.string() << " (feature set " << model.feature_set << ") on " << describe(data)
             << "\n\n"
-            << format_report(report);
-  if (o.confusion_png) std::cout << "\neval: wrote " << o.confusion_png->string() << '\n';
+            << format_report(report) << '\n'
+            << format_operating_point(operating_point.result()) << '\n'
+            << format_calibration(calibrated);
+  if (o.confusion_png || o.reliability_png) std::cout << '\n';
+  for (const auto& png : {o.confusion_png, o.reliability_png}) {
+    if (png) std::cout << "eval: wrote " << png->string() << '\n';
+  }
   return kExitOk;
 }
 
@@ -79,7 +109,8 @@ int run_eval(const EvalOptions& o) {
 void add_eval_command(CLI::App& app, Action& action) {
   auto o = std::make_shared<EvalOptions>();
   auto* cmd = app.add_subcommand("eval", "Evaluate a model on labelled capture files: accuracy, per-class "
-                                         "precision/recall/F1/support, averages, confusion matrix");
+                                         "precision/recall/F1/support, averages, confusion matrix; false "
+                                         "motions and misses at the filter's enter probability; calibration");
   cmd->add_option("--model", o->model, "model JSON (handloco-model/1)")->option_text("FILE REQUIRED")->required();
   cmd->add_option("--data", o->data, "labelled capture CSV v1 files ('excluded' and unlabelled rows are skipped)")
       ->option_text("FILE... REQUIRED")
@@ -88,9 +119,18 @@ void add_eval_command(CLI::App& app, Action& action) {
   add_salvage_flag(cmd, o->salvage);
   cmd->add_flag("--json", o->json,
                 "print one JSON object: accuracy, per_class, macro_avg, weighted_avg, confusion (rows true, "
-                "columns predicted), classes, frames, excluded, unlabelled, unusable");
+                "columns predicted), classes, frames, excluded, unlabelled, unusable, operating_point, "
+                "calibration");
   cmd->add_option("--confusion-png", o->confusion_png, "also draw the confusion matrix into this PNG")
       ->option_text("FILE");
+  cmd->add_option("--reliability-png", o->reliability_png,
+                  "also draw the reliability diagram (accuracy against top-class probability) into this PNG")
+      ->option_text("FILE");
+  cmd->add_option("--enter-probability", o->enter_probability,
+                  "the gesture filter's enter probability at which false motions and misses are counted")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(0.0, 1.0));
   cmd->callback([&action, o] { action = [o] { return run_eval(*o); }; });
 }
 

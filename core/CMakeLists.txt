@@ -20,11 +20,15 @@ add_library(handloco_core
   src/pipe/pipeline.cpp
   src/pipe/model_file.cpp
   src/pipe/config.cpp
-  # learn/: data sets, backprop and the reference recipe, metrics, the guided recording's labels
+  # learn/: data sets, backprop and the reference recipe, metrics (argmax, at the filter's threshold,
+  # calibration and its diagram), the guided recording's labels
   src/learn/dataset.cpp
   src/learn/backprop.cpp
   src/learn/trainer.cpp
   src/learn/metrics.cpp
+  src/learn/operating_point.cpp
+  src/learn/calibration.cpp
+  src/learn/reliability_diagram.cpp
   src/learn/label_schedule.cpp
   # io/: capture CSV v1, InputError, reading JSON files, atomic outputs, PNG images and plots (stb, private)
   src/io/capture_reader.cpp

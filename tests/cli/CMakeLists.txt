@@ -104,7 +104,8 @@ handloco_test_output(trained cli.train_runs)
 cli_case(train_help EXIT 0
   STDOUT "--data.*--out.*--feature-set.*--hidden.*--epochs.*--batch.*--lr.*--beta1.*--beta2.*--patience.*--val-fraction.*--seed.*--init.*--history"
   ARGS train --help)
-cli_case(eval_help EXIT 0 STDOUT "--model.*--data.*--json.*--confusion-png" ARGS eval --help)
+cli_case(eval_help EXIT 0 STDOUT "--model.*--data.*--json.*--confusion-png.*--reliability-png.*--enter-probability"
+  ARGS eval --help)
 cli_case(train_runs EXIT 0
   STDOUT "180 frames \\(fist 60, pointing 60, unknown 60\\); skipped: 4 excluded, 3 unlabelled, 2 unusable \\(hand inactive 2\\).*epoch +1/40  train loss [0-9.]+ acc .* val loss .*train: kept epoch [0-9]+ of [0-9]+"
   FILES ${trained}/model.json ${trained}/model.history/history.csv ${trained}/model.history/history.png
@@ -143,12 +144,24 @@ cli_case(train_unknown_label EXIT 1 STDERR "unknown_label\\.capture\\.csv:[0-9]+
 # eval --json: exactly one JSON object on stdout (nlohmann sorts its keys). Keep brackets in
 # these patterns balanced: CMake does not split a list inside unbalanced [ ].
 cli_case(eval_json EXIT 0
-  STDOUT "^\\{\"accuracy\":[0-9.e-]+,\"classes\":\\[\"fist\",\"pointing\",\"unknown\"\\],\"confusion\":\\[\\[[0-9,]+\\],\\[[0-9,]+\\],\\[[0-9,]+\\]\\],\"excluded\":0,.*\"frames\":90,.*\"per_class\":\\{\"fist\":\\{\"f1\":[0-9.e-]+,\"precision\":[0-9.e-]+,\"recall\":[0-9.e-]+,\"support\":30\\}.*\\} *$"
+  STDOUT "^\\{\"accuracy\":[0-9.e-]+,\"calibration\":\\{\"bins\":\\[.*\\],\"ece\":[0-9.e-]+,\"frames\":90,\"mce\":[0-9.e-]+\\},\"classes\":\\[\"fist\",\"pointing\",\"unknown\"\\],\"confusion\":\\[\\[[0-9,]+\\],\\[[0-9,]+\\],\\[[0-9,]+\\]\\],\"excluded\":0,.*\"frames\":90,.*\"per_class\":\\{\"fist\":\\{\"f1\":[0-9.e-]+,\"precision\":[0-9.e-]+,\"recall\":[0-9.e-]+,\"support\":30\\}.*\\} *$"
   ARGS eval --model ${fixtures}/model.json --data ${fixtures}/heldout.capture.csv --json)
+# The operating point: the filter's default enter probability (0.9) unless told; the 30 unknown
+# frames are the still ones. A probability outside (0, 1] is a usage error.
+cli_case(eval_operating_point EXIT 0
+  STDOUT "\"operating_point\":\\{\"enter_probability\":0\\.9,\"false_motion_rate\":[0-9.e-]+,\"false_motions\":[0-9]+,.*\"motion_frames\":60,.*\"still_frames\":30,\"wrong_motions\":[0-9]+\\}"
+  ARGS eval --model ${fixtures}/model.json --data ${fixtures}/heldout.capture.csv --json)
+cli_case(eval_enter_probability EXIT 0 STDOUT "\"operating_point\":\\{\"enter_probability\":0\\.5,"
+  ARGS eval --model ${fixtures}/model.json --data ${fixtures}/heldout.capture.csv --json --enter-probability 0.5)
+cli_case(eval_enter_probability_zero EXIT 2 STDERR "--enter-probability"
+  ARGS eval --model ${fixtures}/model.json --data ${fixtures}/heldout.capture.csv --enter-probability 0)
+cli_case(eval_enter_probability_above_one EXIT 2 STDERR "--enter-probability"
+  ARGS eval --model ${fixtures}/model.json --data ${fixtures}/heldout.capture.csv --enter-probability 1.5)
 cli_case(eval_trained EXIT 0
-  STDOUT "180 frames .*4 excluded.*precision +recall +f1 +support.*macro avg.*weighted avg.*accuracy.*rows: true class, columns: predicted"
-  FILES <out>/eval/confusion.png
-  ARGS eval --model ${trained}/model.json --data ${fixtures}/train.capture.csv --confusion-png <out>/eval/confusion.png)
+  STDOUT "180 frames .*4 excluded.*precision +recall +f1 +support.*macro avg.*weighted avg.*accuracy.*rows: true class, columns: predicted.*at the filter's enter probability 0\\.90.*false motions [0-9]+ of 60 still frames.*calibration \\(top-class confidence, 10 bins\\): ECE [0-9.]+.*wrote .*confusion\\.png.*wrote .*reliability\\.png"
+  FILES <out>/eval/confusion.png <out>/eval/reliability.png
+  ARGS eval --model ${trained}/model.json --data ${fixtures}/train.capture.csv --confusion-png <out>/eval/confusion.png
+    --reliability-png <out>/eval/reliability.png)
 set_tests_properties(cli.eval_trained PROPERTIES FIXTURES_REQUIRED "cli_fixtures;cli_trained")
 cli_case(eval_positions_only EXIT 1 STDERR "positions_only\\.capture\\.csv: .*needs orientations"
   ARGS eval --model ${fixtures}/model.json --data ${fixtures}/positions_only.capture.csv)

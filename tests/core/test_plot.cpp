@@ -3,10 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <set>
 #include <stdexcept>
 
@@ -254,4 +256,31 @@ TEST(ConfusionPlot, ShadesBySharePerTrueClass) {
   }
   EXPECT_GE(shades.size(), 6u);  // 0 %, 10 %, 80 %, 90 %, 100 % and the ink
   EXPECT_THROW(plot::render_confusion_matrix({{1, 2}}, {"a", "b"}, ""), std::invalid_argument);
+}
+
+TEST(LineChart, TheLegendGoesLeftWhenAsked) {
+  // A named series without a finite point draws only its legend swatch.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const Rgb swatch{12, 200, 180};
+  plot::LineChart chart;
+  chart.series.emplace_back("line", std::vector<double>{0, 1}, std::vector<double>{0, 1});
+  chart.series.emplace_back("swatch only", std::vector<double>{0, 1}, std::vector<double>{nan, nan}, swatch);
+  chart.x_min = chart.y_min = 0.0;
+  chart.x_max = chart.y_max = 1.0;
+  const auto swatch_columns = [&](const RgbImage& image) {
+    int lo = image.width(), hi = -1;
+    for (int y = 0; y < image.height(); ++y) {
+      for (int x = 0; x < image.width(); ++x) {
+        if (image.at(x, y) == swatch) lo = std::min(lo, x), hi = std::max(hi, x);
+      }
+    }
+    return std::pair{lo, hi};
+  };
+  const auto right = swatch_columns(plot::render_line_chart(chart));
+  chart.legend_at_left = true;
+  const auto left = swatch_columns(plot::render_line_chart(chart));
+  ASSERT_GE(right.second, 0);
+  ASSERT_GE(left.second, 0);
+  EXPECT_GT(right.first, chart.width / 2);
+  EXPECT_LT(left.second, chart.width / 2);
 }

@@ -309,7 +309,7 @@ RgbImage render_line_chart(const LineChart& chart) {
   if (entries > 0) {
     const int swatch = 12 * s, pad = 6, row = kLineHeight * s + 4;
     const int box_w = pad * 3 + swatch + legend_width, box_h = pad * 2 + entries * row - 4;
-    const int bx = plot.x1 - box_w - 8, by = plot.y0 + 8;
+    const int bx = chart.legend_at_left ? plot.x0 + 8 : plot.x1 - box_w - 8, by = plot.y0 + 8;
     image.fill_rect(bx, by, bx + box_w, by + box_h, colors::kWhite);
     image.fill_rect(bx, by, bx + box_w, by + 1, colors::kGrey);
     image.fill_rect(bx, by + box_h - 1, bx + box_w, by + box_h, colors::kGrey);

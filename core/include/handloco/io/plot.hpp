@@ -92,6 +92,7 @@ struct LineChart {
   int width = 900;
   int height = 520;
   int font_scale = 2;
+  bool legend_at_left = false;  // the legend's box in the top-left corner (default: top-right)
 };
 
 // Throws std::invalid_argument for a series whose x and y differ in length or

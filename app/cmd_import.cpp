@@ -11,6 +11,7 @@
 
 #include "command.hpp"
 #include "handloco/import/import_source.hpp"
+#include "handloco/synth/derived_orientations.hpp"
 
 namespace handloco::app {
 
@@ -22,6 +23,28 @@ struct ImportCommandOptions {
   std::filesystem::path out;
   std::optional<Hand> hand;
   std::optional<double> aspect;
+  bool derive_orientations = false;
+};
+
+// Any source, with orientations derived from positions on every frame (a frame
+// the conversion cannot take keeps positions only, and the pose model reports
+// it unusable).
+class DerivedOrientationsSource final : public ImportSource {
+ public:
+  explicit DerivedOrientationsSource(std::unique_ptr<ImportSource> inner)
+      : inner_(std::move(inner)), metadata_(inner_->metadata()) {
+    metadata_.source = metadata_.source.value_or("") + "; orientations derived from positions (docs/importers.md)";
+  }
+  const CaptureMetadata& metadata() const override { return metadata_; }
+  bool next(CaptureRow& row) override {
+    if (!inner_->next(row)) return false;
+    derive_orientations(row.frame);
+    return true;
+  }
+
+ private:
+  std::unique_ptr<ImportSource> inner_;
+  CaptureMetadata metadata_;
 };
 
 std::string counts_text(const ImportSummary& summary) {
@@ -62,6 +85,10 @@ void add_import_command(CLI::App& app, Action& action) {
                   "1280 x 720)")
       ->check(CLI::PositiveNumber)
       ->option_text("H/W");
+  cmd->add_flag("--derive-orientations", options->derive_orientations,
+                "give joints without orientations those their positions imply (bone directions, the palm's "
+                "normal, the reference hand's twists: docs/importers.md), so the pose model can read a "
+                "position-only source");
 
   cmd->callback([&action, options] {
     action = [options] {
@@ -77,6 +104,7 @@ void add_import_command(CLI::App& app, Action& action) {
       std::unique_ptr<ImportSource> source;
       try {
         source = open_import_source(options->format, options->in, import_options);
+        if (options->derive_orientations) source = std::make_unique<DerivedOrientationsSource>(std::move(source));
       } catch (const std::invalid_argument& error) {
         std::cerr << "handloco import: " << error.what() << "\nRun with --help for usage.\n";
         return kExitUsage;

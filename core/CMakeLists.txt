@@ -70,6 +70,7 @@ add_library(handloco_core
   src/synth/script.cpp
   src/synth/demo.cpp
   src/synth/realism.cpp
+  src/synth/derived_orientations.cpp
 )
 add_library(handloco::core ALIAS handloco_core)
 set_target_properties(handloco_core PROPERTIES EXPORT_NAME core OUTPUT_NAME handloco_core

@@ -28,7 +28,8 @@ set(core_tests
   locomotion_properties plot trajectory_plot gesture_metrics metrics trainer                   # replay, learn
   operating_point calibration                                                                  # learn: eval's figures
   replay_metrics                                                                               # replay: summary.json
-  synth_calibration synth_kinematics synth_gestures synth_sequence synth_features synth_realism) # synth
+  synth_calibration synth_kinematics synth_gestures synth_sequence synth_features synth_realism  # synth
+  derived_orientations)                                                                        # synth: positions -> orientations
 foreach(name IN LISTS core_tests)
   handloco_test(test_${name} core/test_${name}.cpp)
 endforeach()

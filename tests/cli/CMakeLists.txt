@@ -58,7 +58,7 @@ file(WRITE ${import_in}/two_rows.csv "1${coords},0,-60e-2\n2${coords},0,-75e-2\n
 file(WRITE ${import_in}/bad_label.csv "1${coords},0,-60e-2\n77${coords},0,-60e-2\n")
 file(WRITE ${import_in}/short_row.csv "1${coords},0,-60e-2\n0${coords},0,-60e-2\n1,0.5,0.5\n")
 file(WRITE ${import_in}/bad_number.csv "1${coords},0,-0.6x\n")
-cli_case(import_help EXIT 0 STDOUT "IN.*OUT.*--from.*--hand.*--aspect" ARGS import --help)
+cli_case(import_help EXIT 0 STDOUT "IN.*OUT.*--from.*--hand.*--aspect.*--derive-orientations" ARGS import --help)
 cli_case(import_missing_from EXIT 2 STDERR "--from" ARGS import ${import_in}/two_rows.csv <out>/x.capture.csv)
 cli_case(import_unknown_format EXIT 2 STDERR "--from" ARGS import --from csv ${import_in}/two_rows.csv <out>/x.capture.csv)
 cli_case(import_missing_out EXIT 2 STDERR "OUT" ARGS import --from mediapipe2d ${import_in}/two_rows.csv)
@@ -81,6 +81,16 @@ cli_case(import_wrong_format_header EXIT 1 STDERR "two_rows\\.csv:1: header fiel
 cli_case(import_two_rows EXIT 0 STDOUT "import: 2 rows \\(fist 1, pointing 1\\)"
   FILES <out>/two.capture.csv
   ARGS import --from mediapipe2d ${import_in}/two_rows.csv <out>/two.capture.csv)
+# --derive-orientations: the pose model, which refuses a positions-only capture
+# (cli.eval_positions_only), reads every frame of the derived one.
+cli_case(import_derive_orientations EXIT 0 STDOUT "import: 2 rows .*orientations derived from positions"
+  FILES <out>/two.capture.csv
+  ARGS import --from mediapipe2d --derive-orientations ${import_in}/two_rows.csv <out>/two.capture.csv)
+handloco_test_output(derived cli.import_derive_orientations)
+cli_case(eval_pose_model_on_derived EXIT 0 STDOUT "feature set paper168\\) on 2 frames .*0 unusable"
+  ARGS eval --model ${PROJECT_SOURCE_DIR}/assets/models/gesture-pose.json --data ${derived}/two.capture.csv)
+set_tests_properties(cli.import_derive_orientations PROPERTIES FIXTURES_SETUP cli_derived)
+set_tests_properties(cli.eval_pose_model_on_derived PROPERTIES FIXTURES_REQUIRED cli_derived)
 
 set(hands_dir ${HANDLOCO_SHARED_DIR}/data/hands)
 # Counts per class, counted independently of the importer (awk; see tests/core/test_import_mediapipe.cpp).

@@ -19,7 +19,6 @@
 #include "handloco/learn/reliability_diagram.hpp"
 #include "handloco/pipe/config.hpp"
 #include "handloco/pipe/model_file.hpp"
-#include "handloco/pipe/pipeline.hpp"
 
 namespace handloco::app {
 
@@ -52,9 +51,12 @@ int run_eval(const EvalOptions& o) {
                      "no usable labelled frames to evaluate in the " + std::to_string(o.data.size()) + " file(s)");
   }
 
-  const GestureClasses motion = GestureClasses::of(model, o.model.string());
+  // The operating point needs the two motion classes; a model trained on other classes
+  // (train --classes) is still evaluated, without it.
+  const int fist = model.class_index("fist"), pointing = model.class_index("pointing");
+  std::optional<OperatingPointCounter> operating_point;
+  if (fist >= 0 && pointing >= 0) operating_point.emplace(model.classes, fist, pointing, o.enter_probability);
   ConfusionMatrix confusion(model.classes.size());
-  OperatingPointCounter operating_point(model.classes, motion.fist, motion.pointing, o.enter_probability);
   CalibrationCounter calibration;
   std::vector<float> probabilities(model.classes.size());
   for (std::size_t i = 0; i < data.frames(); ++i) {
@@ -62,7 +64,7 @@ int run_eval(const EvalOptions& o) {
     const auto top = std::max_element(probabilities.begin(), probabilities.end());
     const auto predicted = static_cast<int>(top - probabilities.begin());
     confusion.add(data.labels[i], predicted);
-    operating_point.add(data.labels[i], probabilities);
+    if (operating_point) operating_point->add(data.labels[i], probabilities);
     calibration.add(*top, predicted == data.labels[i]);
   }
   const ClassificationReport report = classification_report(confusion, model.classes);
@@ -87,7 +89,7 @@ int run_eval(const EvalOptions& o) {
     out["model"] = o.model.string();
     out["feature_set"] = model.feature_set;
     out["files"] = summary["files"];
-    out["operating_point"] = operating_point_to_json(operating_point.result());
+    if (operating_point) out["operating_point"] = operating_point_to_json(operating_point->result());
     out["calibration"] = calibration_to_json(calibrated);
     std::cout << out.dump() << '\n';
     return kExitOk;
@@ -95,7 +97,9 @@ int run_eval(const EvalOptions& o) {
   std::cout << "eval: " << o.model.string() << " (feature set " << model.feature_set << ") on " << describe(data)
             << "\n\n"
             << format_report(report) << '\n'
-            << format_operating_point(operating_point.result()) << '\n'
+            << (operating_point ? format_operating_point(operating_point->result())
+                                : std::string("no operating point: the model has no fist and pointing classes\n"))
+            << '\n'
             << format_calibration(calibrated);
   if (o.confusion_png || o.reliability_png) std::cout << '\n';
   for (const auto& png : {o.confusion_png, o.reliability_png}) {

@@ -163,6 +163,9 @@ cli_case(eval_operating_point EXIT 0
   ARGS eval --model ${fixtures}/model.json --data ${fixtures}/heldout.capture.csv --json)
 cli_case(eval_enter_probability EXIT 0 STDOUT "\"operating_point\":\\{\"enter_probability\":0\\.5,"
   ARGS eval --model ${fixtures}/model.json --data ${fixtures}/heldout.capture.csv --json --enter-probability 0.5)
+cli_case(eval_other_classes EXIT 0
+  STDOUT "accuracy.*no operating point: the model has no fist and pointing classes.*calibration"
+  ARGS eval --model ${fixtures}/other_classes_model.json --data ${fixtures}/other_classes.capture.csv)
 cli_case(eval_enter_probability_zero EXIT 2 STDERR "--enter-probability"
   ARGS eval --model ${fixtures}/model.json --data ${fixtures}/heldout.capture.csv --enter-probability 0)
 cli_case(eval_enter_probability_above_one EXIT 2 STDERR "--enter-probability"

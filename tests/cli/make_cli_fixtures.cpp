@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
     //   heldout.capture.csv         30 per class, another seed
     //   positions_only.capture.csv  the held-out rows without orientations (flags 2 | 8)
     //   unknown_label.capture.csv   a row labelled "wave" (data row 5)
+    //   other_classes_model.json, other_classes.capture.csv: classes fist / open / unknown
     {
       std::vector<CaptureRow> train = test::noisy_stick_rows(60, 11);
       for (int i = 0; i < 9; ++i) {
@@ -78,6 +79,17 @@ int main(int argc, char** argv) {
         for (JointPose& joint : row.frame.joints) joint.flags = location_flags::kPositionValid | location_flags::kPositionTracked;
       }
       write_capture(dir / "positions_only.capture.csv", training_metadata, heldout);
+
+      // A model whose classes are not the locomotion's (no "pointing": "open" instead), and
+      // held-out rows labelled to match: eval still evaluates it, without an operating point.
+      GestureModel other = test::hand_built_model();
+      other.classes[static_cast<std::size_t>(other.class_index("pointing"))] = "open";
+      save_model(other, dir / "other_classes_model.json");
+      std::vector<CaptureRow> other_rows = test::noisy_stick_rows(10, 14);
+      for (CaptureRow& row : other_rows) row.label = row.label == "pointing" ? "open" : row.label;
+      CaptureMetadata other_metadata = training_metadata;
+      other_metadata.labels = std::vector<std::string>{"fist", "open", "unknown"};
+      write_capture(dir / "other_classes.capture.csv", other_metadata, other_rows);
 
       std::vector<CaptureRow> unknown_label = test::noisy_stick_rows(3, 13);
       unknown_label[4].label = "wave";

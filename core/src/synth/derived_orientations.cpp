@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <stdexcept>
 
 #include "handloco/pipe/features.hpp"
 #include "handloco/synth/kinematics.hpp"

@@ -26,27 +26,6 @@ struct ImportCommandOptions {
   bool derive_orientations = false;
 };
 
-// Any source, with orientations derived from positions on every frame (a frame
-// the conversion cannot take keeps positions only, and the pose model reports
-// it unusable).
-class DerivedOrientationsSource final : public ImportSource {
- public:
-  explicit DerivedOrientationsSource(std::unique_ptr<ImportSource> inner)
-      : inner_(std::move(inner)), metadata_(inner_->metadata()) {
-    metadata_.source = metadata_.source.value_or("") + "; orientations derived from positions (docs/importers.md)";
-  }
-  const CaptureMetadata& metadata() const override { return metadata_; }
-  bool next(CaptureRow& row) override {
-    if (!inner_->next(row)) return false;
-    derive_orientations(row.frame);
-    return true;
-  }
-
- private:
-  std::unique_ptr<ImportSource> inner_;
-  CaptureMetadata metadata_;
-};
-
 std::string counts_text(const ImportSummary& summary) {
   std::string text;
   for (const auto& [label, count] : summary.rows_per_label) {
@@ -104,7 +83,11 @@ void add_import_command(CLI::App& app, Action& action) {
       std::unique_ptr<ImportSource> source;
       try {
         source = open_import_source(options->format, options->in, import_options);
-        if (options->derive_orientations) source = std::make_unique<DerivedOrientationsSource>(std::move(source));
+        // A frame the conversion cannot take keeps positions only (the pose model reports it unusable).
+        if (options->derive_orientations) {
+          source = with_frame_transform(std::move(source), [](HandFrame& frame) { derive_orientations(frame); },
+                                        "orientations derived from positions (docs/importers.md)");
+        }
       } catch (const std::invalid_argument& error) {
         std::cerr << "handloco import: " << error.what() << "\nRun with --help for usage.\n";
         return kExitUsage;

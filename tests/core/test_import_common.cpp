@@ -50,6 +50,41 @@ TEST(ImportFormats, OptionsAFormatDoesNotTakeAreRefused) {
   EXPECT_THROW(open_import_source(ImportFormat::MediaPipe2d, dir, aspect), std::invalid_argument);
 }
 
+// Two rows, t_ns 1 and 2, from a source of its own.
+class TwoRows final : public ImportSource {
+ public:
+  TwoRows() { metadata_.source = "two rows"; }
+  const CaptureMetadata& metadata() const override { return metadata_; }
+  bool next(CaptureRow& row) override {
+    if (given_ == 2) return false;
+    row = CaptureRow{};
+    row.frame.t_ns = ++given_;
+    return true;
+  }
+
+ private:
+  CaptureMetadata metadata_;
+  int given_ = 0;
+};
+
+TEST(ImportFormats, AFrameTransformSeesEveryRowAndIsNoted) {
+  std::vector<std::int64_t> seen;
+  std::unique_ptr<ImportSource> source = with_frame_transform(
+      std::make_unique<TwoRows>(),
+      [&](HandFrame& frame) {
+        seen.push_back(frame.t_ns);
+        frame.active = true;
+      },
+      "made active");
+  EXPECT_EQ(source->metadata().source, "two rows; made active");
+  CaptureRow row;
+  ASSERT_TRUE(source->next(row));
+  EXPECT_TRUE(row.frame.active);
+  ASSERT_TRUE(source->next(row));
+  EXPECT_FALSE(source->next(row));
+  EXPECT_EQ(seen, (std::vector<std::int64_t>{1, 2}));
+}
+
 TEST(TextLineReader, LineNumbersLineEndsAndByteOrderMark) {
   std::istringstream in("\xEF\xBB\xBF" "a,b\r\nc\n\n\n");
   TextLineReader lines(in, "t.csv");

@@ -65,6 +65,35 @@ std::unique_ptr<ImportSource> open_import_source(ImportFormat format, const std:
   throw std::invalid_argument("unknown import format");
 }
 
+namespace {
+
+class TransformedSource final : public ImportSource {
+ public:
+  TransformedSource(std::unique_ptr<ImportSource> inner, std::function<void(HandFrame&)> transform,
+                    const std::string& note)
+      : inner_(std::move(inner)), transform_(std::move(transform)), metadata_(inner_->metadata()) {
+    metadata_.source = metadata_.source.value_or("") + "; " + note;
+  }
+  const CaptureMetadata& metadata() const override { return metadata_; }
+  bool next(CaptureRow& row) override {
+    if (!inner_->next(row)) return false;
+    transform_(row.frame);
+    return true;
+  }
+
+ private:
+  std::unique_ptr<ImportSource> inner_;
+  std::function<void(HandFrame&)> transform_;
+  CaptureMetadata metadata_;
+};
+
+}  // namespace
+
+std::unique_ptr<ImportSource> with_frame_transform(std::unique_ptr<ImportSource> source,
+                                                   std::function<void(HandFrame&)> transform, const std::string& note) {
+  return std::make_unique<TransformedSource>(std::move(source), std::move(transform), note);
+}
+
 ImportSummary import_capture(ImportSource& source, const std::filesystem::path& out, const std::string& input_name) {
   ImportSummary summary;
   summary.metadata = source.metadata();

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -52,6 +53,12 @@ struct ImportOptions {
 // or a bad header, std::invalid_argument for an option the format does not take.
 std::unique_ptr<ImportSource> open_import_source(ImportFormat format, const std::filesystem::path& in,
                                                  const ImportOptions& options);
+
+// `source` with `transform` applied to every row's frame, and `note` appended
+// to its metadata's source text ("; " + note), e.g. orientations derived from
+// positions (handloco import --derive-orientations).
+std::unique_ptr<ImportSource> with_frame_transform(std::unique_ptr<ImportSource> source,
+                                                   std::function<void(HandFrame&)> transform, const std::string& note);
 
 struct ImportSummary {
   std::int64_t rows = 0;

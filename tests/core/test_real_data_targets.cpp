@@ -1,0 +1,106 @@
+// The shipped models on the real hand sets in ../shared, held to the targets
+// (assets/models/README.md: accuracy >= 98.5 % and under 1 % of real still
+// frames starting a motion at the gesture filter's enter probability) where
+// they meet them today, so that CI catches a model or a pipe change that loses
+// what was won. Where a model misses a target today (the position model on the
+// ASL set, the pose model's misses there) the figures are printed, not
+// asserted: issue 13 is open for them. Skipped when ../shared is absent.
+//   ctest --test-dir build/<dir> -R RealDataTargets -V
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <vector>
+
+#include "core/shared_data.hpp"
+#include "handloco/import/import_source.hpp"
+#include "handloco/io/capture_reader.hpp"
+#include "handloco/learn/dataset.hpp"
+#include "handloco/learn/operating_point.hpp"
+#include "handloco/pipe/config.hpp"
+#include "handloco/pipe/model_file.hpp"
+#include "handloco/synth/derived_orientations.hpp"
+#include "support/test_output.hpp"
+
+namespace handloco {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kAccuracyTarget = 0.985;
+constexpr double kFalseMotionTarget = 0.01;
+constexpr const char* kAsl = "data/hands/mediapipe_asl_graudt/asl_landmarks_all.csv";
+
+struct Scores {
+  double accuracy = 0.0;
+  OperatingPoint point;
+};
+
+Scores score(const std::string& model_name, const fs::path& capture) {
+  const GestureModel model = load_model(fs::path(HANDLOCO_SOURCE_DIR) / "assets" / "models" / model_name);
+  const std::vector<fs::path> files{capture};
+  const LabelledDataset data = load_labelled_dataset(files, model.feature_set, model.classes);
+  OperatingPointCounter counter(model.classes, model.class_index("fist"), model.class_index("pointing"),
+                                default_config().filter.enter_probability);
+  std::vector<float> p(model.classes.size());
+  std::size_t right = 0;
+  for (std::size_t i = 0; i < data.frames(); ++i) {
+    model.predict(data.features.col(static_cast<Eigen::Index>(i)).data(), p.data());
+    const auto top = static_cast<int>(std::max_element(p.begin(), p.end()) - p.begin());
+    right += top == data.labels[i] ? 1 : 0;
+    counter.add(data.labels[i], p);
+  }
+  Scores s;
+  s.accuracy = data.frames() ? static_cast<double>(right) / static_cast<double>(data.frames()) : 0.0;
+  s.point = counter.result();
+  std::printf("%s on %s: %zu frames, accuracy %.2f %%, false motions %lld of %lld (%.2f %%), misses %lld of %lld "
+              "(%.2f %%) at %.2f\n",
+              model_name.c_str(), capture.filename().string().c_str(), data.frames(), 100.0 * s.accuracy,
+              static_cast<long long>(s.point.false_motions), static_cast<long long>(s.point.still_frames),
+              100.0 * s.point.false_motion_rate(), static_cast<long long>(s.point.misses),
+              static_cast<long long>(s.point.motion_frames), 100.0 * s.point.miss_rate(), s.point.enter_probability);
+  return s;
+}
+
+// The ASL set as a capture, positions only or with derived orientations.
+fs::path asl_capture(bool derive) {
+  const fs::path out = test::output_dir() / (derive ? "asl-derived.capture.csv" : "asl.capture.csv");
+  std::unique_ptr<ImportSource> source =
+      open_import_source(ImportFormat::MediaPipeAsl, test::shared_path(kAsl), ImportOptions{});
+  if (derive) {
+    source = with_frame_transform(std::move(source), [](HandFrame& frame) { derive_orientations(frame); },
+                                  "orientations derived from positions");
+  }
+  import_capture(*source, out, kAsl);
+  return out;
+}
+
+TEST(RealDataTargets, BothModelsOnTheRealQuestPoses) {
+  HANDLOCO_REQUIRE_SHARED(test::kQuestPoses);
+  for (const char* model : {"gesture-pose.json", "gesture-position.json"}) {
+    const Scores s = score(model, test::shared_path(test::kQuestPoses));
+    EXPECT_GE(s.accuracy, kAccuracyTarget) << model;
+    EXPECT_LT(s.point.false_motion_rate(), kFalseMotionTarget) << model;
+    EXPECT_EQ(s.point.still_frames, 10) << model;
+  }
+}
+
+TEST(RealDataTargets, ThePoseModelRarelyMovesOnRealAslHands) {
+  HANDLOCO_REQUIRE_SHARED(kAsl);
+  const Scores s = score("gesture-pose.json", asl_capture(true));
+  EXPECT_EQ(s.point.still_frames, 5658);
+  EXPECT_LT(s.point.false_motion_rate(), kFalseMotionTarget);
+  // Not yet met (issue 13): accuracy (78 % today) and the misses (71 %). Printed above.
+}
+
+TEST(RealDataTargets, ThePositionModelOnRealAslHandsIsReported) {
+  HANDLOCO_REQUIRE_SHARED(kAsl);
+  // Neither target is met today (88 % accuracy, 4.2 % false motions: issue 13); the
+  // figures are printed for the log, and the set must at least be read whole.
+  const Scores s = score("gesture-position.json", asl_capture(false));
+  EXPECT_EQ(s.point.still_frames + s.point.motion_frames, 8480);
+}
+
+}  // namespace
+}  // namespace handloco

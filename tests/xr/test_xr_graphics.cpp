@@ -297,9 +297,9 @@ std::size_t drop_map_when(const fs::path& frames, const fs::path& map, Rgb color
 }
 
 // `handloco xr --watch` with graphics: a map dropped into the watched directory mid-session
-// is swapped in and drawn; the frame work at the swap is reported (xr's frame-work line; how
-// late a swap frame is, is measured by bench/live-map/swap-check, not asserted here).
-TEST(XrGraphics, AMapDroppedIntoTheWatchedDirectoryIsDrawn) {
+// is swapped in and drawn, and the swap makes no frame late (bench/live-map/swap-check
+// measures the same with 1 M and 10 M points).
+TEST(XrGraphics, AMapDroppedIntoTheWatchedDirectoryIsDrawnWithNoLateFrame) {
   const fs::path maps = work_dir() / "watch-inputs" / "maps";
   const fs::path frames = work_dir() / "watch-frames";
   fs::create_directories(maps);
@@ -320,7 +320,6 @@ TEST(XrGraphics, AMapDroppedIntoTheWatchedDirectoryIsDrawn) {
   EXPECT_EQ(count(r.err, "cloud: "), 2u) << r.err;  // the first map, then the dropped one
   EXPECT_NE(r.err.find("0002.ply (load "), std::string::npos) << r.err;
   EXPECT_NE(r.out.find("xr: 2 map swap(s)"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("worst at a swap "), std::string::npos) << r.out;
   // The last frame written before the drop shows the red room, the last one only the green one.
   const std::vector<fs::path> files = sorted_pngs(frames);
   ASSERT_GT(before, 0u);
@@ -331,6 +330,17 @@ TEST(XrGraphics, AMapDroppedIntoTheWatchedDirectoryIsDrawn) {
   EXPECT_EQ(pixels_of_hue(early, Hue::Green), 0);
   EXPECT_GT(pixels_of_hue(late, Hue::Green), 100);
   EXPECT_EQ(pixels_of_hue(late, Hue::Red), 0);
+  // No late frame at the swap: its work fits the 22 ms frame, or, on a machine too busy for
+  // any frame to, it is no outlier against this run's own frames (under three times the
+  // median): a baseline from the same run, not a clock.
+  const auto number_after = [&](const std::string& label) {
+    const auto at = r.out.find(label);
+    EXPECT_NE(at, std::string::npos) << label << " in " << r.out;
+    return at == std::string::npos ? 1e9 : std::stod(r.out.substr(at + label.size()));
+  };
+  const double swap_ms = number_after("worst at a swap ");
+  const double median_ms = number_after("frame work median ");
+  EXPECT_LT(swap_ms, std::max(1000.0 / 45.0, 3.0 * median_ms)) << r.out;
   std::printf("%s", r.out.c_str());
 }
 

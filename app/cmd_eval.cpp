@@ -3,7 +3,6 @@
 // filter's enter probability (false motions, misses); how well its
 // probabilities are calibrated (ECE, reliability diagram).
 
-#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -12,10 +11,8 @@
 #include "command.hpp"
 #include "handloco/io/input_error.hpp"
 #include "handloco/io/plot.hpp"
-#include "handloco/learn/calibration.hpp"
 #include "handloco/learn/dataset.hpp"
-#include "handloco/learn/metrics.hpp"
-#include "handloco/learn/operating_point.hpp"
+#include "handloco/learn/evaluation.hpp"
 #include "handloco/learn/reliability_diagram.hpp"
 #include "handloco/pipe/config.hpp"
 #include "handloco/pipe/model_file.hpp"
@@ -51,24 +48,10 @@ int run_eval(const EvalOptions& o) {
                      "no usable labelled frames to evaluate in the " + std::to_string(o.data.size()) + " file(s)");
   }
 
-  // The operating point needs the two motion classes; a model trained on other classes
-  // (train --classes) is still evaluated, without it.
-  const int fist = model.class_index("fist"), pointing = model.class_index("pointing");
-  std::optional<OperatingPointCounter> operating_point;
-  if (fist >= 0 && pointing >= 0) operating_point.emplace(model.classes, fist, pointing, o.enter_probability);
-  ConfusionMatrix confusion(model.classes.size());
-  CalibrationCounter calibration;
-  std::vector<float> probabilities(model.classes.size());
-  for (std::size_t i = 0; i < data.frames(); ++i) {
-    model.predict(data.features.col(static_cast<Eigen::Index>(i)).data(), probabilities.data());
-    const auto top = std::max_element(probabilities.begin(), probabilities.end());
-    const auto predicted = static_cast<int>(top - probabilities.begin());
-    confusion.add(data.labels[i], predicted);
-    if (operating_point) operating_point->add(data.labels[i], probabilities);
-    calibration.add(*top, predicted == data.labels[i]);
-  }
-  const ClassificationReport report = classification_report(confusion, model.classes);
-  const Calibration calibrated = calibration.result();
+  const ModelEvaluation evaluation = evaluate_model(model, data, o.enter_probability);
+  const ClassificationReport& report = evaluation.report;
+  const std::optional<OperatingPoint>& operating_point = evaluation.operating_point;
+  const Calibration& calibrated = evaluation.calibration;
 
   if (o.confusion_png) {
     write_plot(plot::render_confusion_matrix(report.confusion, report.classes,
@@ -89,7 +72,7 @@ int run_eval(const EvalOptions& o) {
     out["model"] = o.model.string();
     out["feature_set"] = model.feature_set;
     out["files"] = summary["files"];
-    if (operating_point) out["operating_point"] = operating_point_to_json(operating_point->result());
+    if (operating_point) out["operating_point"] = operating_point_to_json(*operating_point);
     out["calibration"] = calibration_to_json(calibrated);
     std::cout << out.dump() << '\n';
     return kExitOk;
@@ -97,7 +80,7 @@ int run_eval(const EvalOptions& o) {
   std::cout << "eval: " << o.model.string() << " (feature set " << model.feature_set << ") on " << describe(data)
             << "\n\n"
             << format_report(report) << '\n'
-            << (operating_point ? format_operating_point(operating_point->result())
+            << (operating_point ? format_operating_point(*operating_point)
                                 : std::string("no operating point: the model has no fist and pointing classes\n"))
             << '\n'
             << format_calibration(calibrated);

@@ -29,6 +29,7 @@ add_library(handloco_core
   src/learn/operating_point.cpp
   src/learn/calibration.cpp
   src/learn/reliability_diagram.cpp
+  src/learn/evaluation.cpp
   src/learn/label_schedule.cpp
   # io/: capture CSV v1, InputError, reading JSON files, atomic outputs, PNG images and plots (stb, private)
   src/io/capture_reader.cpp

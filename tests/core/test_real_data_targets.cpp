@@ -17,7 +17,7 @@
 #include "handloco/import/import_source.hpp"
 #include "handloco/io/capture_reader.hpp"
 #include "handloco/learn/dataset.hpp"
-#include "handloco/learn/operating_point.hpp"
+#include "handloco/learn/evaluation.hpp"
 #include "handloco/pipe/config.hpp"
 #include "handloco/pipe/model_file.hpp"
 #include "handloco/synth/derived_orientations.hpp"
@@ -41,19 +41,11 @@ Scores score(const std::string& model_name, const fs::path& capture) {
   const GestureModel model = load_model(fs::path(HANDLOCO_SOURCE_DIR) / "assets" / "models" / model_name);
   const std::vector<fs::path> files{capture};
   const LabelledDataset data = load_labelled_dataset(files, model.feature_set, model.classes);
-  OperatingPointCounter counter(model.classes, model.class_index("fist"), model.class_index("pointing"),
-                                default_config().filter.enter_probability);
-  std::vector<float> p(model.classes.size());
-  std::size_t right = 0;
-  for (std::size_t i = 0; i < data.frames(); ++i) {
-    model.predict(data.features.col(static_cast<Eigen::Index>(i)).data(), p.data());
-    const auto top = static_cast<int>(std::max_element(p.begin(), p.end()) - p.begin());
-    right += top == data.labels[i] ? 1 : 0;
-    counter.add(data.labels[i], p);
-  }
+  const ModelEvaluation evaluation =
+      evaluate_model(model, data, default_config().filter.enter_probability);
   Scores s;
-  s.accuracy = data.frames() ? static_cast<double>(right) / static_cast<double>(data.frames()) : 0.0;
-  s.point = counter.result();
+  s.accuracy = evaluation.report.accuracy;
+  s.point = evaluation.operating_point.value();
   std::printf("%s on %s: %zu frames, accuracy %.2f %%, false motions %lld of %lld (%.2f %%), misses %lld of %lld "
               "(%.2f %%) at %.2f\n",
               model_name.c_str(), capture.filename().string().c_str(), data.frames(), 100.0 * s.accuracy,

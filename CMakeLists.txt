@@ -36,6 +36,10 @@ if(HANDLOCO_FUZZ)
 endif()
 
 # Every dependency comes from Debian bookworm packages; nothing is vendored or downloaded.
+# The Windows cross build finds the header-only ones in a staged copy (cmake/windows).
+if(WIN32 AND CMAKE_CROSSCOMPILING)
+  include(windows/StageHostHeaders)
+endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(nanoflann 1.4 REQUIRED)  # core/pipe/point_index.cpp: the map's k-d tree (header only)
@@ -63,7 +67,14 @@ add_subdirectory(app)
 
 if(HANDLOCO_BUILD_TESTS)
   enable_testing()
-  find_package(GTest REQUIRED)
+  if(WIN32 AND CMAKE_CROSSCOMPILING)
+    # No Windows GoogleTest package exists on Debian: build Debian's sources (googletest) for it.
+    set(HANDLOCO_GOOGLETEST_SOURCE /usr/src/googletest CACHE PATH "GoogleTest sources for the cross build")
+    set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
+    add_subdirectory(${HANDLOCO_GOOGLETEST_SOURCE} ${CMAKE_BINARY_DIR}/googletest EXCLUDE_FROM_ALL SYSTEM)
+  else()
+    find_package(GTest REQUIRED)
+  endif()
   add_subdirectory(tests)
 endif()
 

@@ -12,6 +12,9 @@ int main(int argc, char** argv) {
   CLI::App app{"handloco: one-handed, gesture-driven viewpoint control for VR telemanipulation"};
   app.set_version_flag("--version", "handloco 0.1.0");
   app.require_subcommand(1);
+  // The same options on every platform: CLI11 would take "/x" for an option on Windows, and
+  // a positional path such as /work/a.csv (Wine passes Unix paths through) is no option.
+  app.allow_windows_style_options(false);
 
   Action action;
   add_replay_command(app, action);

@@ -41,7 +41,11 @@ handloco_test(test_fuzz_regressions fuzz/test_fuzz_regressions.cpp fuzz/fuzz_cor
 target_include_directories(test_fuzz_regressions PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
 
 add_subdirectory(cli)
-add_subdirectory(structure)
+# The structure checks read the source tree and the registered tests' command lines, which
+# are the same on every platform; a cross build leaves them to the native one.
+if(NOT CMAKE_CROSSCOMPILING)
+  add_subdirectory(structure)
+endif()
 if(HANDLOCO_WITH_RENDER)
   add_subdirectory(render)
 endif()

@@ -39,7 +39,7 @@ function(handloco_cli_case test_name)
   string(REPLACE ";" "|" joined_files "${C_FILES}")
   string(REPLACE ";" "|" joined_absent "${C_ABSENT}")
   add_test(NAME ${test_name} COMMAND ${CMAKE_COMMAND}
-    -DPROGRAM=${C_PROGRAM} -DOUT_DIR=${dir} "-DARGS=${joined_args}" -DEXPECT_EXIT=${C_EXIT}
+    -DPROGRAM=${C_PROGRAM} "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DOUT_DIR=${dir} "-DARGS=${joined_args}" -DEXPECT_EXIT=${C_EXIT}
     "-DEXPECT_STDOUT=${C_STDOUT}" "-DEXPECT_STDERR=${C_STDERR}" "-DEXPECT_FILES=${joined_files}"
     "-DEXPECT_ABSENT=${joined_absent}"
     -P ${HANDLOCO_EXPECT_RUN})

@@ -1,4 +1,5 @@
 # Runs PROGRAM ARGS and checks its exit code, stdout/stderr patterns and expected files.
+# EMULATOR (a cross build's CMAKE_CROSSCOMPILING_EMULATOR, e.g. Wine) runs PROGRAM when given.
 string(REPLACE "|" ";" ARGS "${ARGS}")
 string(REPLACE "|" ";" EXPECT_FILES "${EXPECT_FILES}")
 string(REPLACE "|" ";" EXPECT_ABSENT "${EXPECT_ABSENT}")
@@ -8,7 +9,7 @@ if(OUT_DIR)
   file(REMOVE_RECURSE "${OUT_DIR}")
   file(MAKE_DIRECTORY "${OUT_DIR}")
 endif()
-execute_process(COMMAND ${PROGRAM} ${ARGS} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+execute_process(COMMAND ${EMULATOR} ${PROGRAM} ${ARGS} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
 set(report "command: ${PROGRAM} ${ARGS}\nexit: ${code}\nstdout:\n${out}\nstderr:\n${err}")
 if(NOT code STREQUAL EXPECT_EXIT)
   message(FATAL_ERROR "expected exit ${EXPECT_EXIT}\n${report}")

@@ -791,7 +791,7 @@ TEST(CaptureWriter, RefusesToTruncateAnExistingPartial) {
   const fs::path dir = handloco::test::output_dir();
   const auto path = dir / "again.capture.csv";
   const auto partial = CaptureWriter::partial_path_for(path);
-  { std::ofstream(partial) << "rows of an earlier recording\n"; }
+  { std::ofstream(partial, std::ios::binary) << "rows of an earlier recording\n"; }
   try {
     CaptureWriter writer(path, CaptureMetadata{});
     ADD_FAILURE() << "expected an InputError";

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -281,8 +282,42 @@ TEST(Demo, TheShippedCaptureIsWhatTheGeneratorMakes) {
     ss << in.rdbuf();
     return ss.str();
   };
+#ifdef _WIN32
+  // The Windows C runtime's sin/cos/exp differ from glibc's in the last bit, so a few cells
+  // of the generated file fall on the other side of a rounding boundary: there the file must
+  // agree cell by cell to one unit in the last written decimal, in at most 0.1 % of the cells.
+  const auto split = [](const std::string& all, char by) {
+    std::vector<std::string> parts;
+    std::stringstream in(all);
+    for (std::string part; std::getline(in, part, by);) parts.push_back(part);
+    return parts;
+  };
+  const auto decimals = [](const std::string& cell) {
+    const auto dot = cell.find('.');
+    return dot == std::string::npos ? 0 : static_cast<int>(cell.size() - dot - 1);
+  };
+  const auto shipped_lines = split(text(shipped), '\n');
+  const auto again_lines = split(text(again), '\n');
+  ASSERT_EQ(shipped_lines.size(), again_lines.size());
+  std::size_t cells = 0;
+  std::size_t off_by_last_digit = 0;
+  for (std::size_t line = 0; line < shipped_lines.size(); ++line) {
+    const auto a = split(shipped_lines[line], ',');
+    const auto b = split(again_lines[line], ',');
+    ASSERT_EQ(a.size(), b.size()) << "line " << line + 1;
+    for (std::size_t i = 0; i < a.size(); ++i, ++cells) {
+      if (a[i] == b[i]) continue;
+      const double unit = std::pow(10.0, -std::max(decimals(a[i]), decimals(b[i])));
+      EXPECT_LE(std::abs(std::stod(a[i]) - std::stod(b[i])), unit * 1.0001)
+          << "line " << line + 1 << " cell " << i + 1 << ": " << a[i] << " vs " << b[i];
+      ++off_by_last_digit;
+    }
+  }
+  EXPECT_LE(off_by_last_digit * 1000, cells) << off_by_last_digit << " of " << cells << " cells differ";
+#else
   EXPECT_TRUE(text(shipped) == text(again)) << "regenerate with: handloco synth --demo --rate " << rate
                                             << " --out assets/captures/demo.capture.csv";
+#endif
 }
 
 }  // namespace

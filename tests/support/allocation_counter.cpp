@@ -8,6 +8,9 @@
 #include <cstddef>
 #include <cstdlib>
 #include <new>
+#ifdef _WIN32
+#include <malloc.h>  // _aligned_malloc: Windows' C runtime has no aligned_alloc
+#endif
 
 #if defined(__has_feature)
 #if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
@@ -39,7 +42,19 @@ void* allocate(std::size_t n) {
 void* allocate_aligned(std::size_t n, std::align_val_t a) {
   note_allocation();  // aligned_alloc is not replaced: count it here
   const auto align = static_cast<std::size_t>(a);
+#ifdef _WIN32
+  return _aligned_malloc(n == 0 ? align : n, align);
+#else
   return std::aligned_alloc(align, n == 0 ? align : (n + align - 1) / align * align);
+#endif
+}
+// What allocate_aligned gave back: on Windows only _aligned_free may release it.
+void release_aligned(void* p) {
+#ifdef _WIN32
+  _aligned_free(p);
+#else
+  std::free(p);
+#endif
 }
 }  // namespace
 
@@ -91,12 +106,12 @@ bool counts_malloc() {
 [[gnu::noinline]] void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 [[gnu::noinline]] void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
 [[gnu::noinline]] void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p, std::align_val_t) noexcept { release_aligned(p); }
+[[gnu::noinline]] void operator delete[](void* p, std::align_val_t) noexcept { release_aligned(p); }
+[[gnu::noinline]] void operator delete(void* p, std::size_t, std::align_val_t) noexcept { release_aligned(p); }
+[[gnu::noinline]] void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { release_aligned(p); }
+[[gnu::noinline]] void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { release_aligned(p); }
+[[gnu::noinline]] void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { release_aligned(p); }
 
 #ifdef HANDLOCO_TEST_COUNTS_MALLOC
 // glibc's own allocator under its internal names, so the replacements forward to it.

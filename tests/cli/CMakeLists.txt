@@ -335,3 +335,48 @@ else()
     ABSENT <out>/x/summary.json
     ARGS replay ${demo_args} --cloud ${fixtures}/wall.ply --out <out>/x)
 endif()
+
+# compare_trajectories: do two trajectory.csv files agree (text cells equal, numbers within 1e-6)?
+# Checked on planted pairs here; the Windows build uses it against the native build below.
+add_executable(compare_trajectories compare_trajectories.cpp)
+handloco_warnings(compare_trajectories)
+set(compare_in ${HANDLOCO_TEST_INPUT_ROOT}/compare_trajectories)
+set(trajectory_header "t_ns,hand,gesture,p_fist,p_pointing,mode,view_px,target_x")
+file(WRITE ${compare_in}/a.csv "${trajectory_header}\n0,right,fist,0.9,0.1,translate,0.25,\n1,right,fist,0.9,0.1,translate,0.5,\n")
+file(WRITE ${compare_in}/near.csv "${trajectory_header}\n0,right,fist,0.9,0.1,translate,0.2500004,\n1,right,fist,0.9000001,0.1,translate,0.5,\n")
+file(WRITE ${compare_in}/moved.csv "${trajectory_header}\n0,right,fist,0.9,0.1,translate,0.25,\n1,right,fist,0.9,0.1,translate,0.501,\n")
+file(WRITE ${compare_in}/other_mode.csv "${trajectory_header}\n0,right,fist,0.9,0.1,translate,0.25,\n1,right,fist,0.9,0.1,fixed,0.5,\n")
+set(compare $<TARGET_FILE:compare_trajectories>)
+handloco_cli_case(cli.compare_trajectories_within_tolerance PROGRAM ${compare} EXIT 0
+  STDOUT "2 rows, 8 columns; largest differences: p_fist 1e-07 view_px 4e-07.*the same within 1e-06"
+  ARGS ${compare_in}/a.csv ${compare_in}/near.csv)
+handloco_cli_case(cli.compare_trajectories_catches_a_moved_view PROGRAM ${compare} EXIT 1
+  STDOUT "row 2, view_px: 0\\.5 against 0\\.501.*1 cells differ"
+  ARGS ${compare_in}/a.csv ${compare_in}/moved.csv)
+handloco_cli_case(cli.compare_trajectories_catches_another_mode PROGRAM ${compare} EXIT 1
+  STDOUT "row 2, mode: translate against fixed"
+  ARGS ${compare_in}/a.csv ${compare_in}/other_mode.csv)
+
+# The Windows build's replays against the native build's, on the bundled demo and on other
+# settings: the same gestures and modes, the view within 1e-6. HANDLOCO_NATIVE_HANDLOCO is a
+# native handloco (scripts/test passes the full build's); without it these cases are absent.
+set(HANDLOCO_NATIVE_HANDLOCO "" CACHE FILEPATH "A native handloco to compare the cross build's results with")
+if(CMAKE_CROSSCOMPILING AND HANDLOCO_NATIVE_HANDLOCO)
+  set(assets ${PROJECT_SOURCE_DIR}/assets)
+  function(compare_with_native name)
+    handloco_test_output(dir cli.windows_equals_native_${name})
+    string(REPLACE ";" "|" joined "${ARGN}")
+    add_test(NAME cli.windows_equals_native_${name} COMMAND ${CMAKE_COMMAND}
+      -DNATIVE=${HANDLOCO_NATIVE_HANDLOCO} -DPROGRAM=$<TARGET_FILE:handloco> -DCOMPARE=${compare}
+      "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DOUT_DIR=${dir} "-DARGS=${joined}"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/CompareWithNative.cmake)
+  endfunction()
+  compare_with_native(demo_pose replay --capture ${assets}/captures/demo.capture.csv
+    --events ${assets}/captures/demo.events.csv --model ${assets}/models/gesture-pose.json --out <run>)
+  compare_with_native(demo_position replay --capture ${assets}/captures/demo.capture.csv
+    --model ${assets}/models/gesture-position.json --out <run>)
+  compare_with_native(demo_translate_yaw replay --capture ${assets}/captures/demo.capture.csv
+    --model ${assets}/models/gesture-pose.json --fist-mode translate_yaw --out <run>)
+  compare_with_native(demo_pointed_pivot replay --capture ${assets}/captures/demo.capture.csv
+    --model ${assets}/models/gesture-pose.json --rotation-pivot pointed --out <run>)
+endif()

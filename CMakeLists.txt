@@ -97,3 +97,8 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/handlocoConfigVersi
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/handlocoConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/handlocoConfigVersion.cmake DESTINATION ${HANDLOCO_CMAKE_DIR})
+
+# --- the Windows package: scripts/package-windows (CPack ZIP of the `package` component) ---
+if(WIN32)
+  include(windows/Package)
+endif()

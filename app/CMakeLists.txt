@@ -2,7 +2,13 @@
 add_executable(handloco main.cpp cmd_replay.cpp cmd_config.cpp cmd_tune_filter.cpp cmd_train.cpp cmd_eval.cpp cmd_import.cpp cmd_synth.cpp)
 target_link_libraries(handloco PRIVATE handloco::core CLI11::CLI11)
 handloco_warnings(handloco)
-install(TARGETS handloco EXPORT handlocoTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(WIN32)
+  # The Windows package (CPack ZIP, cmake/windows/Package.cmake): handloco.exe at the top of the folder,
+  # beside the assets its default paths name, so it runs from the unpacked folder.
+  install(TARGETS handloco RUNTIME DESTINATION . COMPONENT package)
+else()
+  install(TARGETS handloco EXPORT handlocoTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 # `handloco cloud` (point-cloud files, the bundled scene) needs render/.
 if(HANDLOCO_WITH_RENDER)
   target_sources(handloco PRIVATE cmd_cloud.cpp cmd_render.cpp)

@@ -380,3 +380,13 @@ if(CMAKE_CROSSCOMPILING AND HANDLOCO_NATIVE_HANDLOCO)
   compare_with_native(demo_pointed_pivot replay --capture ${assets}/captures/demo.capture.csv
     --model ${assets}/models/gesture-pose.json --rotation-pivot pointed --out <run>)
 endif()
+
+# The Windows zip (cmake/windows/Package.cmake), made, unpacked and run from an empty folder.
+if(WIN32 AND CMAKE_CROSSCOMPILING)
+  handloco_test_output(package_dir cli.windows_package_runs_unpacked)
+  add_test(NAME cli.windows_package_runs_unpacked COMMAND ${CMAKE_COMMAND}
+    -DCPACK=${CMAKE_CPACK_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DOBJDUMP=${CMAKE_OBJDUMP}
+    "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DOUT_DIR=${package_dir}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckWindowsPackage.cmake)
+  set_tests_properties(cli.windows_package_runs_unpacked PROPERTIES TIMEOUT 300)
+endif()

@@ -1,0 +1,21 @@
+# dist/handloco-windows-x64.zip (scripts/package-windows): CPack's ZIP generator over the
+# `package` component only (handloco.exe, the shipped models, the demo capture, the bundled
+# scene, the quick start); the library, headers and CMake package stay out of it.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/models/ DESTINATION assets/models COMPONENT package
+  FILES_MATCHING PATTERN "gesture-*.json" PATTERN "evaluation" EXCLUDE)
+install(FILES ${PROJECT_SOURCE_DIR}/assets/captures/demo.capture.csv ${PROJECT_SOURCE_DIR}/assets/captures/demo.events.csv
+  DESTINATION assets/captures COMPONENT package)
+install(FILES ${PROJECT_SOURCE_DIR}/assets/scenes/warehouse.ply ${PROJECT_SOURCE_DIR}/assets/scenes/warehouse.json
+  DESTINATION assets/scenes COMPONENT package)
+install(FILES ${CMAKE_CURRENT_LIST_DIR}/QUICKSTART.txt DESTINATION . COMPONENT package)
+
+set(CPACK_GENERATOR ZIP)
+set(CPACK_STRIP_FILES ON)  # the debug info (RelWithDebInfo) stays in the build tree
+set(CPACK_PACKAGE_NAME handloco)
+set(CPACK_PACKAGE_FILE_NAME handloco-windows-x64)
+set(CPACK_INCLUDE_TOPLEVEL_DIRECTORY OFF)
+set(CPACK_COMPONENTS_ALL package)
+set(CPACK_ARCHIVE_COMPONENT_INSTALL ON)
+set(CPACK_COMPONENTS_GROUPING ALL_COMPONENTS_IN_ONE)
+set(CPACK_PACKAGE_DIRECTORY ${CMAKE_BINARY_DIR}/package)
+include(CPack)

@@ -15,6 +15,7 @@
 #include "handloco/render/ply_writer.hpp"
 #include "handloco/render/voxel_downsample.hpp"
 #include "handloco/render/warehouse_scene.hpp"
+#include "path_option.hpp"
 
 namespace handloco::app {
 
@@ -97,7 +98,7 @@ void add_cloud_command(CLI::App& app, Action& action) {
   cmd->require_subcommand(1);
 
   auto* info = cmd->add_subcommand("info", "Load a PLY or PCD file and print what it holds");
-  info->add_option("file", options->input, "PLY or PCD file")->required()->option_text("FILE REQUIRED");
+  add_path_option(info, "file", options->input, "PLY or PCD file")->required()->option_text("FILE REQUIRED");
   info->add_option("--voxel", options->voxel, "voxel-downsample with this edge (metres)")
       ->check(CLI::PositiveNumber)
       ->option_text("METRES");
@@ -107,8 +108,8 @@ void add_cloud_command(CLI::App& app, Action& action) {
   info->callback([&action, options] { action = [options] { return run_info(*options); }; });
 
   auto* convert = cmd->add_subcommand("convert", "Convert a PLY or PCD file to PLY (RTAB-Map's layout)");
-  convert->add_option("input", options->input, "PLY or PCD file")->required()->option_text("IN REQUIRED");
-  convert->add_option("output", options->output, "PLY file to write")->required()->option_text("OUT REQUIRED");
+  add_path_option(convert, "input", options->input, "PLY or PCD file")->required()->option_text("IN REQUIRED");
+  add_path_option(convert, "output", options->output, "PLY file to write")->required()->option_text("OUT REQUIRED");
   convert->add_option("--voxel", options->voxel, "voxel-downsample with this edge (metres)")
       ->check(CLI::PositiveNumber)
       ->option_text("METRES");
@@ -121,7 +122,7 @@ void add_cloud_command(CLI::App& app, Action& action) {
   convert->callback([&action, options] { action = [options] { return run_convert(*options); }; });
 
   auto* scene = cmd->add_subcommand("scene", "Generate the warehouse scene (binary PLY, RTAB-Map layout) and its JSON description");
-  scene->add_option("--out", options->output, "PLY file to write; the description goes beside it as .json")
+  add_path_option(scene, "--out", options->output, "PLY file to write; the description goes beside it as .json")
       ->required()
       ->option_text("FILE REQUIRED");
   scene->add_option("--seed", options->scene.seed, "random seed (the bundled scene: 1)")->option_text("N (default: 1)");

@@ -5,6 +5,7 @@
 
 #include "command.hpp"
 #include "handloco/pipe/config.hpp"
+#include "path_option.hpp"
 
 namespace handloco::app {
 namespace {
@@ -23,7 +24,7 @@ void add_config_command(CLI::App& app, Action& action) {
                                  "complete, valid file, or check a file and print it completed with the defaults");
   auto* print = cmd->add_flag("--print-defaults", flags->print_defaults,
                               "print every parameter with its default value (a complete, valid config file)");
-  auto* check = cmd->add_option("--check", flags->check,
+  auto* check = add_path_option(cmd, "--check", flags->check,
                                 "read FILE, report the first error (file:line: key: what), else print it completed")
                     ->option_text("FILE");
   print->excludes(check);

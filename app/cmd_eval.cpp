@@ -16,6 +16,7 @@
 #include "handloco/learn/reliability_diagram.hpp"
 #include "handloco/pipe/config.hpp"
 #include "handloco/pipe/model_file.hpp"
+#include "path_option.hpp"
 
 namespace handloco::app {
 
@@ -98,8 +99,8 @@ void add_eval_command(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("eval", "Evaluate a model on labelled capture files: accuracy, per-class "
                                          "precision/recall/F1/support, averages, confusion matrix; false "
                                          "motions and misses at the filter's enter probability; calibration");
-  cmd->add_option("--model", o->model, "model JSON (handloco-model/1)")->option_text("FILE REQUIRED")->required();
-  cmd->add_option("--data", o->data, "labelled capture CSV v1 files ('excluded' and unlabelled rows are skipped)")
+  add_path_option(cmd, "--model", o->model, "model JSON (handloco-model/1)")->option_text("FILE REQUIRED")->required();
+  add_path_option(cmd, "--data", o->data, "labelled capture CSV v1 files ('excluded' and unlabelled rows are skipped)")
       ->option_text("FILE... REQUIRED")
       ->required()
       ->expected(1, -1);
@@ -108,9 +109,9 @@ void add_eval_command(CLI::App& app, Action& action) {
                 "print one JSON object: accuracy, per_class, macro_avg, weighted_avg, confusion (rows true, "
                 "columns predicted), classes, frames, excluded, unlabelled, unusable, operating_point, "
                 "calibration");
-  cmd->add_option("--confusion-png", o->confusion_png, "also draw the confusion matrix into this PNG")
+  add_path_option(cmd, "--confusion-png", o->confusion_png, "also draw the confusion matrix into this PNG")
       ->option_text("FILE");
-  cmd->add_option("--reliability-png", o->reliability_png,
+  add_path_option(cmd, "--reliability-png", o->reliability_png,
                   "also draw the reliability diagram (accuracy against top-class probability) into this PNG")
       ->option_text("FILE");
   cmd->add_option("--enter-probability", o->enter_probability,

@@ -12,6 +12,7 @@
 #include "command.hpp"
 #include "handloco/import/import_source.hpp"
 #include "handloco/synth/derived_orientations.hpp"
+#include "path_option.hpp"
 
 namespace handloco::app {
 
@@ -52,8 +53,8 @@ void add_import_command(CLI::App& app, Action& action) {
       ->transform(CLI::CheckedTransformer(formats))
       ->option_text("FORMAT REQUIRED")
       ->required();
-  cmd->add_option("IN", options->in, "input file (handpose: a file or a directory of *.handpose)")->required();
-  cmd->add_option("OUT", options->out, "capture CSV v1 to write (replaced if it exists)")->required();
+  add_path_option(cmd, "IN", options->in, "input file (handpose: a file or a directory of *.handpose)")->required();
+  add_path_option(cmd, "OUT", options->out, "capture CSV v1 to write (replaced if it exists)")->required();
   const std::map<std::string, Hand> hands{{"left", Hand::Left}, {"right", Hand::Right}};
   cmd->add_option("--hand", options->hand,
                   "MediaPipe formats: the hand the landmarks depict (default: mediapipe2d right, mediapipe-asl left)")

@@ -12,6 +12,7 @@
 #include "command.hpp"
 #include "handloco/render/cloud_loader.hpp"
 #include "handloco/vulkan/renderer.hpp"
+#include "path_option.hpp"
 
 namespace handloco::app {
 
@@ -113,13 +114,13 @@ int run_render(const RenderOptions& options) {
 void add_render_command(CLI::App& app, Action& action) {
   auto options = std::make_shared<RenderOptions>();
   auto* cmd = app.add_subcommand("render", "Render a point cloud from one viewpoint to a PNG (headless Vulkan)");
-  cmd->add_option("--cloud", options->cloud, "PLY or PCD file")->required()->option_text("FILE REQUIRED");
+  add_path_option(cmd, "--cloud", options->cloud, "PLY or PCD file")->required()->option_text("FILE REQUIRED");
   cmd->add_option("--view", options->view,
                   "view pose, world-from-eye (OpenXR: the eye looks along -Z, +Y up): position and unit quaternion")
       ->required()
       ->check(CLI::Validator([](std::string& s) { return parse_view(s, nullptr); }, "PX,PY,PZ,QX,QY,QZ,QW"))
       ->option_text("PX,PY,PZ,QX,QY,QZ,QW REQUIRED");
-  cmd->add_option("--out", options->output, "PNG to write (stereo: both eyes side by side)")->required()->option_text("FILE REQUIRED");
+  add_path_option(cmd, "--out", options->output, "PNG to write (stereo: both eyes side by side)")->required()->option_text("FILE REQUIRED");
   cmd->add_option("--size", options->size, "image size per eye")
       ->check(CLI::Validator([](std::string& s) { return parse_size(s, nullptr, nullptr); }, "WxH"))
       ->option_text("WxH (default: 1280x720)");

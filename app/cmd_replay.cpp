@@ -17,6 +17,7 @@
 #include "handloco/pipe/model_file.hpp"
 #include "handloco/replay/replay.hpp"
 #include "handloco/replay/trajectory_plot.hpp"
+#include "path_option.hpp"
 #ifdef HANDLOCO_HAS_RENDER
 #include "collision_map.hpp"
 #include "replay_render.hpp"
@@ -89,13 +90,13 @@ void add_replay_command(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("replay",
                                  "Replay a capture CSV through features -> MLP -> gesture filter -> smoothing -> "
                                  "locomotion -> comfort; writes DIR/trajectory.csv and DIR/summary.json");
-  cmd->add_option("--capture", options.capture, "capture CSV v1 file")->option_text("FILE REQUIRED")->required();
-  cmd->add_option("--model", options.model, "model JSON (handloco-model/1)")->option_text("FILE REQUIRED")->required();
-  cmd->add_option("--out", options.out_dir, "output directory")->option_text("DIR REQUIRED")->required();
-  cmd->add_option("--events", options.events,
+  add_path_option(cmd, "--capture", options.capture, "capture CSV v1 file")->option_text("FILE REQUIRED")->required();
+  add_path_option(cmd, "--model", options.model, "model JSON (handloco-model/1)")->option_text("FILE REQUIRED")->required();
+  add_path_option(cmd, "--out", options.out_dir, "output directory")->option_text("DIR REQUIRED")->required();
+  add_path_option(cmd, "--events", options.events,
                   "`handloco synth --events` file of this capture: activation latencies from its exact onsets")
       ->option_text("FILE");
-  cmd->add_option("--config", flags->config,
+  add_path_option(cmd, "--config", flags->config,
                   "config JSON (handloco-config/1; see `handloco config --print-defaults`); the flags below "
                   "override it")
       ->option_text("FILE (default: the built-in defaults)");
@@ -131,7 +132,7 @@ void add_replay_command(CLI::App& app, Action& action) {
                 "also draw DIR/trajectory.png: the viewpoint's path from above, its position and turn over time, "
                 "and the mode over time");
 
-  [[maybe_unused]] auto* cloud = cmd->add_option("--cloud", flags->cloud,
+  [[maybe_unused]] auto* cloud = add_path_option(cmd, "--cloud", flags->cloud,
                                 "the map (PLY or PCD): the eye, a sphere of locomotion.collision.radius_m about the "
                                 "head, slides along its points instead of entering them and stays inside its bounds "
                                 "plus locomotion.collision.margin_m (off with locomotion.collision.enabled false); "

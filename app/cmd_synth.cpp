@@ -15,6 +15,7 @@
 #include "handloco/synth/demo.hpp"
 #include "handloco/synth/frames.hpp"
 #include "handloco/synth/sequence.hpp"
+#include "path_option.hpp"
 
 namespace handloco::app {
 namespace {
@@ -148,7 +149,7 @@ void add_synth_command(CLI::App& app, Action& action) {
       "Synthesize labelled hand captures (capture CSV v1, space: stage) from the kinematic hand calibrated on "
       "real Quest poses: independent frames (--frames), a random session (--sequence) or the scripted demo "
       "(--demo). See docs/synthesizer.md.");
-  cmd->add_option("--out", flags->out, "output capture file (written as FILE.partial, then renamed)")
+  add_path_option(cmd, "--out", flags->out, "output capture file (written as FILE.partial, then renamed)")
       ->option_text("FILE REQUIRED")
       ->required();
   auto* frames = cmd->add_option("--frames", flags->frames, "independent frames: N frames, one row per hand each")
@@ -183,7 +184,7 @@ void add_synth_command(CLI::App& app, Action& action) {
       ->check(parses([](const std::string& s) { synth::parse_families(s); }))
       ->option_text("LIST (default: all)");
   cmd->add_flag("--no-noise", flags->no_noise, "no tracker noise: exact poses, every joint valid, no dropouts");
-  cmd->add_option("--events", flags->events,
+  add_path_option(cmd, "--events", flags->events,
                   "--sequence/--demo: also write the segments' exact times (onsets) and dropouts as CSV")
       ->option_text("FILE");
   cmd->footer("Gesture families (class; hard negatives are drawn twice as often):\n" + family_list());

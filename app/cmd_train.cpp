@@ -17,6 +17,7 @@
 #include "handloco/pipe/model_file.hpp"
 #include "handloco/io/plot.hpp"
 #include "handloco/learn/trainer.hpp"
+#include "path_option.hpp"
 
 namespace handloco::app {
 
@@ -215,11 +216,11 @@ void add_train_command(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand(
       "train", "Train a gesture MLP on labelled capture files with the reference recipe (stratified split, "
                "Adam, early stopping); writes the model, history.csv, history.png and validation-confusion.png");
-  cmd->add_option("--data", o->data, "labelled capture CSV v1 files ('excluded' and unlabelled rows are skipped)")
+  add_path_option(cmd, "--data", o->data, "labelled capture CSV v1 files ('excluded' and unlabelled rows are skipped)")
       ->option_text("FILE... REQUIRED")
       ->required()
       ->expected(1, -1);
-  cmd->add_option("--out", o->out, "the model file to write (handloco-model/1 JSON)")
+  add_path_option(cmd, "--out", o->out, "the model file to write (handloco-model/1 JSON)")
       ->option_text("FILE REQUIRED")
       ->required();
   o->feature_set_option =
@@ -244,10 +245,10 @@ void add_train_command(CLI::App& app, Action& action) {
       ->option_text("N (default: 1)");
   cmd->add_option("--std-floor", r.std_floor, "smallest std used to normalise an input (constant inputs become 0)")
       ->option_text("X (default: 1e-3)");
-  cmd->add_option("--init", o->init, "fine-tune this model (same feature set and classes) instead of starting fresh")
+  add_path_option(cmd, "--init", o->init, "fine-tune this model (same feature set and classes) instead of starting fresh")
       ->option_text("MODEL");
   add_salvage_flag(cmd, o->salvage);
-  cmd->add_option("--history", o->history_dir, "where history.csv and the plots go")
+  add_path_option(cmd, "--history", o->history_dir, "where history.csv and the plots go")
       ->option_text("DIR (default: the --out path with extension .history)");
   cmd->callback([&action, o] { action = [o] { return run_train(*o); }; });
 }

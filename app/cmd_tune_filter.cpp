@@ -16,6 +16,7 @@
 #include "handloco/replay/filter_sweep.hpp"
 #include "handloco/io/input_error.hpp"
 #include "handloco/pipe/model_file.hpp"
+#include "path_option.hpp"
 
 namespace handloco::app {
 namespace {
@@ -54,20 +55,20 @@ void add_tune_filter_command(CLI::App& app, Action& action) {
                                  "Measure the gesture filter on labelled captures over a grid of settings "
                                  "(activation latency, false activations, flicker vs raw per-frame argmax) and "
                                  "name the best; writes every trial to --out as CSV");
-  cmd->add_option("--capture", flags->captures, "labelled capture CSV v1 (repeat for several sessions)")
+  add_path_option(cmd, "--capture", flags->captures, "labelled capture CSV v1 (repeat for several sessions)")
       ->option_text("FILE... REQUIRED")
       ->required();
-  cmd->add_option("--model", flags->model, "model JSON (handloco-model/1)")->option_text("FILE REQUIRED")->required();
-  cmd->add_option("--events", flags->events,
+  add_path_option(cmd, "--model", flags->model, "model JSON (handloco-model/1)")->option_text("FILE REQUIRED")->required();
+  add_path_option(cmd, "--events", flags->events,
                   "`handloco synth --events` file of each capture, in the same order: latencies from the exact "
                   "onsets rather than from the first frame of each label")
       ->option_text("FILE...");
-  cmd->add_option("--config", flags->config, "config JSON: the filter settings not swept, the frame gap")
+  add_path_option(cmd, "--config", flags->config, "config JSON: the filter settings not swept, the frame gap")
       ->option_text("FILE (default: the built-in defaults)");
   cmd->add_option("--hand", flags->hand, "the hand whose rows are measured")
       ->check(CLI::IsMember({"left", "right"}, CLI::ignore_case))
       ->option_text("left|right (default: right)");
-  cmd->add_option("--out", flags->out, "CSV of every trial")->option_text("FILE");
+  add_path_option(cmd, "--out", flags->out, "CSV of every trial")->option_text("FILE");
   cmd->callback([&action, flags] {
     action = [flags] {
       const PipelineParams base = flags->config.empty() ? default_config() : load_config(flags->config);

@@ -10,6 +10,7 @@
 #include "handloco/pipe/config.hpp"
 #include "handloco/pipe/model_file.hpp"
 #include "handloco/xr/xr_app.hpp"
+#include "path_option.hpp"
 
 namespace handloco::app {
 
@@ -20,19 +21,19 @@ void add_xr_command(CLI::App& app, Action& action) {
                                  "Run the per-frame pipe live on the active OpenXR runtime (XR_EXT_hand_tracking): "
                                  "both hands -> MLP -> gesture filter -> locomotion -> comfort; writes "
                                  "DIR/trajectory.csv and DIR/summary.json");
-  cmd->add_option("--model", options->model, "model JSON (handloco-model/1)")->option_text("FILE REQUIRED")->required();
-  cmd->add_option("--out", options->out_dir, "output directory for trajectory.csv and summary.json")
+  add_path_option(cmd, "--model", options->model, "model JSON (handloco-model/1)")->option_text("FILE REQUIRED")->required();
+  add_path_option(cmd, "--out", options->out_dir, "output directory for trajectory.csv and summary.json")
       ->option_text("DIR REQUIRED")
       ->required();
-  cmd->add_option("--config", *config, "config JSON (handloco-config/1)")
+  add_path_option(cmd, "--config", *config, "config JSON (handloco-config/1)")
       ->option_text("FILE (default: the built-in defaults)");
-  auto* record = cmd->add_option("--record", options->record,
+  auto* record = add_path_option(cmd, "--record", options->record,
                   "also record both hands and the head as a capture CSV v1 (written as it goes to FILE.partial)")
       ->option_text("OUT.capture.csv");
   cmd->add_flag("--headless", options->headless,
                 "no graphics (XR_MND_headless): the pipe and its outputs only, nothing drawn");
   options->cloud = "assets/scenes/warehouse.ply";
-  auto* cloud = cmd->add_option("--cloud", options->cloud,
+  auto* cloud = add_path_option(cmd, "--cloud", options->cloud,
                                 "the scene drawn around the operator (PLY or PCD); given, also the map the eye "
                                 "collides with and is tethered to (locomotion.collision; headless too)")
                     ->option_text("FILE (default: assets/scenes/warehouse.ply, drawn only)");

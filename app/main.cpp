@@ -6,9 +6,13 @@
 
 #include "command.hpp"
 #include "handloco/io/input_error.hpp"
+#include "utf8_arguments.hpp"
 
-int main(int argc, char** argv) {
+int main(int raw_argc, char** raw_argv) {
   using namespace handloco::app;
+  Utf8Arguments arguments(raw_argc, raw_argv);
+  const int argc = arguments.argc();
+  char** argv = arguments.argv();
   CLI::App app{"handloco: one-handed, gesture-driven viewpoint control for VR telemanipulation"};
   app.set_version_flag("--version", "handloco 0.1.0");
   app.require_subcommand(1);

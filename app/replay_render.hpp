@@ -24,6 +24,7 @@
 #include "handloco/render/cloud_loader.hpp"
 #include "handloco/vulkan/live_map.hpp"
 #include "handloco/vulkan/replay_frames.hpp"
+#include "path_option.hpp"
 
 extern char** environ;
 
@@ -58,7 +59,7 @@ inline std::string parse_replay_size(const std::string& text, int* width, int* h
 }
 
 inline void add_replay_render_options(CLI::App* cmd, ReplayRenderFlags& f) {
-  auto* render = cmd->add_option("--render", f.dir,
+  auto* render = add_path_option(cmd, "--render", f.dir,
                                  "render every --every-th step from the operator's eye (the view * the head) with the "
                                  "locomotion hand in the mode's colour and the comfort vignette to DIR/frame_<step>.png")
                      ->option_text("DIR");
@@ -74,7 +75,7 @@ inline void add_replay_render_options(CLI::App* cmd, ReplayRenderFlags& f) {
       ->check(CLI::PositiveNumber)
       ->needs(render)
       ->option_text("M");
-  cmd->add_option("--video", f.video, "with --render: also encode the frames to an MP4 (needs ffmpeg on PATH)")
+  add_path_option(cmd, "--video", f.video, "with --render: also encode the frames to an MP4 (needs ffmpeg on PATH)")
       ->needs(render)
       ->option_text("FILE.mp4");
 }

@@ -390,3 +390,15 @@ if(WIN32 AND CMAKE_CROSSCOMPILING)
     -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckWindowsPackage.cmake)
   set_tests_properties(cli.windows_package_runs_unpacked PROPERTIES TIMEOUT 300)
 endif()
+
+# Paths that are not ASCII ("ünïcødé-手", "modèle", "ausgabe-é手"): the same replay, read from
+# and written to such folders, on every platform (Windows: app/utf8_arguments.cpp, path_option.hpp).
+set(utf8_in "${HANDLOCO_TEST_INPUT_ROOT}/ünïcødé-手")
+file(MAKE_DIRECTORY "${utf8_in}")
+file(COPY_FILE ${PROJECT_SOURCE_DIR}/assets/captures/demo.capture.csv "${utf8_in}/démo.capture.csv" ONLY_IF_DIFFERENT)
+file(COPY_FILE ${PROJECT_SOURCE_DIR}/assets/models/gesture-pose.json "${utf8_in}/modèle-手.json" ONLY_IF_DIFFERENT)
+cli_case(replay_utf8_paths EXIT 0 STDOUT "1350 frames of the right hand -> [^ ]*ausgabe-é手.trajectory\\.csv"
+  FILES "<out>/ausgabe-é手/trajectory.csv" "<out>/ausgabe-é手/summary.json" "<out>/ausgabe-é手/trajectory.png"
+  ARGS replay --capture "${utf8_in}/démo.capture.csv" --model "${utf8_in}/modèle-手.json" --out "<out>/ausgabe-é手" --plot)
+cli_case(replay_utf8_missing_capture EXIT 1 STDERR "ünïcødé-手.nicht-da\\.capture\\.csv"
+  ARGS replay --capture "${utf8_in}/nicht-da.capture.csv" --model "${utf8_in}/modèle-手.json" --out "<out>/x")

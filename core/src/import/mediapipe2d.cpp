@@ -5,6 +5,7 @@
 #include <string>
 
 #include "handloco/import/mediapipe_landmarks.hpp"
+#include "handloco/io/utf8_path.hpp"
 
 namespace handloco {
 
@@ -26,7 +27,7 @@ MediaPipe2dSource::MediaPipe2dSource(std::istream& in, std::string display_name,
 
 void MediaPipe2dSource::init_metadata() {
   metadata_.source = "Kazuhito00 keypoint.csv (MediaPipe 2-D, mirrored webcam image): " +
-                     std::filesystem::path(lines_.display_name()).filename().string() +
+                     utf8_of(path_from_utf8(lines_.display_name()).filename()) +
                      "; X = x, Y = -y, z = 0 (2-D source, no depth); wrist at the origin, scaled to a 0.095 m "
                      "wrist-middle_proximal; labels 0 Open -> unknown, 1 Close -> fist, 2 Pointer -> pointing";
   metadata_.units = "m";

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "handloco/import/mediapipe_landmarks.hpp"
+#include "handloco/io/utf8_path.hpp"
 
 namespace handloco {
 
@@ -56,7 +57,7 @@ void MediaPipeAslSource::init() {
     throw std::invalid_argument("aspect (image height / width) must be a positive number, got " + format_aspect(aspect_));
   }
   metadata_.source = "graudt ASL alphabet landmarks (MediaPipe 3-D, one signer): " +
-                     std::filesystem::path(lines_.display_name()).filename().string() +
+                     utf8_of(path_from_utf8(lines_.display_name()).filename()) +
                      "; X = x, Y = -y * " + format_aspect(aspect_) + " (image height / width), Z = -z (relative depth); " +
                      "hand " + std::string(hand_name(hand_)) +
                      "; wrist at the origin, scaled to a 0.095 m wrist-middle_proximal; letters: fist A M N S T, "

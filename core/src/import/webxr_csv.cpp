@@ -7,6 +7,7 @@
 #include <string>
 
 #include "handloco/import/handywork_poses.hpp"
+#include "handloco/io/utf8_path.hpp"
 
 namespace handloco {
 
@@ -33,7 +34,7 @@ WebXrCsvSource::WebXrCsvSource(std::istream& in, std::string display_name) : lin
 
 void WebXrCsvSource::init() {
   metadata_.source = "WebXR joint dump, one row per joint (handy-work poses, Meta Quest): " +
-                     std::filesystem::path(lines_.display_name()).filename().string() +
+                     utf8_of(path_from_utf8(lines_.display_name()).filename()) +
                      "; labels by pose name: fist -> fist, point -> pointing, others -> unknown";
   metadata_.space = "wrist";
   metadata_.units = "m";

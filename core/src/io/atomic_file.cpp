@@ -7,7 +7,8 @@
 namespace handloco {
 
 AtomicOutputFile::AtomicOutputFile(std::filesystem::path path)
-    : path_(std::move(path)), temporary_(path_.string() + ".tmp") {
+    : path_(std::move(path)), temporary_(path_) {
+  temporary_ += ".tmp";  // a path's own +=: the name stays what it was on every platform
   out_.open(temporary_, std::ios::binary | std::ios::trunc);
   if (!out_) throw InputError(temporary_.string(), 0, "cannot open for writing");
 }

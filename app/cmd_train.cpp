@@ -241,7 +241,7 @@ void add_train_command(CLI::App& app, Action& action) {
       ->option_text("N (default: 10)");
   cmd->add_option("--val-fraction", r.validation_fraction, "share of each class held out for validation")
       ->option_text("X (default: 0.2)");
-  cmd->add_option("--seed", r.seed, "seed of split, init and shuffles (same seed + data: same model bytes)")
+  cmd->add_option("--seed", r.seed, "seed of split, init and shuffles (same seed + data on the same CPU kernels: same model bytes)")
       ->option_text("N (default: 1)");
   cmd->add_option("--std-floor", r.std_floor, "smallest std used to normalise an input (constant inputs become 0)")
       ->option_text("X (default: 1e-3)");

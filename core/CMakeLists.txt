@@ -9,6 +9,8 @@ add_library(handloco_core
   # the model (GestureModel and its file) and the pipe's config file
   src/pipe/features.cpp
   src/pipe/mlp.cpp
+  src/pipe/cpu_kernels.cpp
+  src/pipe/cpu_kernels_avx2.cpp
   src/pipe/gesture_filter.cpp
   src/pipe/one_euro.cpp
   src/pipe/locomotion.cpp
@@ -85,6 +87,17 @@ target_link_libraries(handloco_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann
 target_link_libraries(handloco_core PRIVATE $<BUILD_INTERFACE:nanoflann::nanoflann>)
 target_compile_features(handloco_core PUBLIC cxx_std_20)
 handloco_warnings(handloco_core)
+# The MLP's and the trainer's products in a second copy for AVX2 + FMA, chosen at run time
+# (pipe/cpu_kernels.hpp): only this file gets the flags, the rest stays generic x86-64.
+# MinGW: GCC cannot align Windows x64 stack slots to 32 bytes (GCC bug 54412) yet spills
+# ymm registers with aligned moves; the assembler makes every such move unaligned.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set(avx2_flags -mavx2 -mfma)
+  if(MINGW)
+    list(APPEND avx2_flags -Wa,-muse-unaligned-vector-move)
+  endif()
+  set_source_files_properties(src/pipe/cpu_kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "${avx2_flags}")
+endif()
 # stb (Debian libstb-dev) is header-only and private: png.cpp and plot.cpp use it,
 # no public header includes it, so the installed package does not need it.
 find_path(HANDLOCO_STB_INCLUDE_DIR stb/stb_image_write.h REQUIRED DOC "stb headers (Debian libstb-dev)")

@@ -3,8 +3,36 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+
+#include "../pipe/cpu_kernel_table.hpp"
 
 namespace handloco {
+
+namespace {
+
+kernels::MatrixArg matrix_arg(const Eigen::Ref<const Eigen::MatrixXf>& m) {
+  return {m.data(), m.rows(), m.cols(), m.outerStride()};
+}
+
+// c = op(a) * op(b) on the AVX2 + FMA kernels when they are in use
+// (pipe/cpu_kernels.hpp) and returns true; false leaves the product to the
+// caller's own Eigen expression, the generic path. Float only: the double
+// instantiation is the finite-difference test's reference and stays generic.
+template <class Scalar, class C, class A, class B>
+bool fast_product(C& c, const A& a, bool transpose_a, const B& b, bool transpose_b) {
+  if constexpr (std::is_same_v<Scalar, float>) {
+    const kernels::KernelTable* fast = kernels::active_table();
+    if (fast == nullptr) return false;
+    c.resize(transpose_a ? a.cols() : a.rows(), transpose_b ? b.rows() : b.cols());
+    fast->multiply(matrix_arg(a), transpose_a, matrix_arg(b), transpose_b, c.data());
+    return true;
+  } else {
+    return false;
+  }
+}
+
+}  // namespace
 
 template <class Scalar>
 std::vector<TrainableLayer<Scalar>> trainable_layers(const std::vector<DenseLayer>& layers) {
@@ -60,9 +88,10 @@ Scalar Backprop<Scalar>::forward(const std::vector<TrainableLayer<Scalar>>& laye
     const auto& layer = layers[i];
     Matrix& z = outputs_[i];
     if (i == 0) {
-      z.noalias() = layer.weights * x;
+      if (!fast_product<Scalar>(z, layer.weights, false, x, false)) z.noalias() = layer.weights * x;
     } else {
-      z.noalias() = layer.weights * outputs_[i - 1];
+      const Matrix& below = outputs_[i - 1];
+      if (!fast_product<Scalar>(z, layer.weights, false, below, false)) z.noalias() = layer.weights * below;
     }
     z.colwise() += layer.bias;
     if (layer.activation == Activation::ReLU) z = z.cwiseMax(Scalar(0));
@@ -112,14 +141,19 @@ Scalar Backprop<Scalar>::loss_and_gradients(const std::vector<TrainableLayer<Sca
   for (std::size_t k = layers.size(); k-- > 0;) {
     auto& g = gradients[k];
     if (k == 0) {
-      g.weights.noalias() = delta_ * x.transpose();
+      if (!fast_product<Scalar>(g.weights, delta_, false, x, true)) g.weights.noalias() = delta_ * x.transpose();
     } else {
-      g.weights.noalias() = delta_ * outputs_[k - 1].transpose();
+      const Matrix& below = outputs_[k - 1];
+      if (!fast_product<Scalar>(g.weights, delta_, false, below, true)) {
+        g.weights.noalias() = delta_ * below.transpose();
+      }
     }
     g.bias = delta_.rowwise().sum();
     g.activation = layers[k].activation;
     if (k == 0) break;
-    delta_below_.noalias() = layers[k].weights.transpose() * delta_;
+    if (!fast_product<Scalar>(delta_below_, layers[k].weights, true, delta_, false)) {
+      delta_below_.noalias() = layers[k].weights.transpose() * delta_;
+    }
     // ReLU passes the gradient where its output was positive (z > 0).
     if (layers[k - 1].activation == Activation::ReLU) {
       delta_below_ = (outputs_[k - 1].array() > Scalar(0)).select(delta_below_, Scalar(0));

@@ -5,6 +5,8 @@
 #include <string>
 #include <utility>
 
+#include "cpu_kernel_table.hpp"
+
 namespace handloco {
 
 std::string_view activation_name(Activation activation) {
@@ -83,14 +85,20 @@ std::size_t Mlp::output_size() const { return static_cast<std::size_t>(layers_.b
 void Mlp::forward(const float* in, float* out) const {
   // Each layer reads the previous result and writes the other buffer; the first
   // reads the caller's input directly. Maps and noalias() products keep Eigen
-  // from creating temporaries.
+  // from creating temporaries. W x + b runs on the AVX2 + FMA kernels where they
+  // are in use (pipe/cpu_kernels.hpp); the activations are too cheap to matter.
+  const kernels::KernelTable* fast = kernels::active_table();
   const float* src = in;
   float* dst = scratch_a_.data();
   for (const DenseLayer& layer : layers_) {
     Eigen::Map<const Eigen::VectorXf> x(src, layer.in());
     Eigen::Map<Eigen::VectorXf> y(dst, layer.out());
-    y.noalias() = layer.weights * x;
-    y += layer.bias;
+    if (fast != nullptr) {
+      fast->affine(layer.weights.data(), layer.out(), layer.in(), layer.bias.data(), src, dst);
+    } else {
+      y.noalias() = layer.weights * x;
+      y += layer.bias;
+    }
     activate(y, layer.activation);
     src = dst;
     dst = (dst == scratch_a_.data()) ? scratch_b_.data() : scratch_a_.data();

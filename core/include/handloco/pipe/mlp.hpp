@@ -7,6 +7,9 @@
 //   ONE Mlp OBJECT MUST NOT RUN forward() FROM TWO THREADS AT ONCE.
 // Copy the Mlp (cheap: a few small matrices) to give each thread its own.
 //
+// The products run on the kernels handloco/pipe/cpu_kernels.hpp chose: AVX2 +
+// FMA where the CPU has them, even in a build for generic x86-64.
+//
 // Training lives elsewhere: it keeps its own std::vector<DenseLayer>, updates
 // the public fields, and builds an Mlp from them when it wants inference.
 
@@ -52,9 +55,10 @@ class Mlp {
 
   // Many frames at once, one column per frame: in is input_size() x N, out is
   // resized to output_size() x N (its only allocation). Runs forward() on each
-  // column, so every column is bit-identical to a single-frame call: offline
-  // evaluation and replay see exactly what the live path sees. (A matrix-matrix
-  // version measured no faster at these sizes.) Same threading rule as forward().
+  // column, so every column is bit-identical to a single-frame call on the same
+  // kernels: offline evaluation and replay see exactly what the live path sees.
+  // (A matrix-matrix version measured no faster at these sizes.) Same threading
+  // rule as forward().
   // Throws std::invalid_argument if in has the wrong number of rows.
   void forward_batch(const Eigen::MatrixXf& in, Eigen::MatrixXf& out) const;
 

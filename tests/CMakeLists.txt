@@ -18,7 +18,7 @@ function(handloco_test name)
     HANDLOCO_SHARED_DIR="${HANDLOCO_SHARED_DIR}"
     HANDLOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   handloco_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120)  # a cross build lists them under Wine, slower under load
 endfunction()
 
 # The core suite: tests/core/test_NAME.cpp, one executable test_NAME each, by stage.

@@ -39,6 +39,12 @@ endif()
 # The Windows cross build finds the header-only ones in a staged copy (cmake/windows).
 if(WIN32 AND CMAKE_CROSSCOMPILING)
   include(windows/StageHostHeaders)
+  if(HANDLOCO_WITH_RENDER)
+    include(windows/VulkanImportLibrary)  # libvulkan-1.a for the driver's vulkan-1.dll
+  endif()
+  if(HANDLOCO_WITH_XR)
+    include(windows/OpenXRLoader)  # openxr_loader.dll + core validation layer, built from Debian's sources
+  endif()
 endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)

@@ -11,7 +11,9 @@
 #include "command.hpp"
 #include "handloco/io/atomic_file.hpp"
 #include "handloco/render/cloud_loader.hpp"
+#if HANDLOCO_HAS_PCL
 #include "handloco/render/pcl_reference.hpp"
+#endif
 #include "handloco/render/ply_writer.hpp"
 #include "handloco/render/voxel_downsample.hpp"
 #include "handloco/render/warehouse_scene.hpp"
@@ -41,9 +43,11 @@ int run_info(const CloudOptions& options) {
   render::CloudLoadReport report;
   render::PointCloud cloud;
   if (options.reader == "pcl") {
+#if HANDLOCO_HAS_PCL
     cloud = render::load_point_cloud_with_pcl(options.input);
     report.loaded_points = cloud.size();
     if (options.voxel > 0.0f) cloud = render::voxel_downsample(cloud, options.voxel);
+#endif
   } else {
     cloud = render::load_point_cloud(options.input, {options.voxel}, &report);
   }
@@ -102,9 +106,17 @@ void add_cloud_command(CLI::App& app, Action& action) {
   info->add_option("--voxel", options->voxel, "voxel-downsample with this edge (metres)")
       ->check(CLI::PositiveNumber)
       ->option_text("METRES");
+#if HANDLOCO_HAS_PCL
   info->add_option("--reader", options->reader, "fast: the project's loader; pcl: PCL 1.13's (the reference)")
       ->check(CLI::IsMember({"fast", "pcl"}))
       ->option_text("fast|pcl (default: fast)");
+#else
+  // The Windows build has no PCL (it is only the reference reader): the option stays, so
+  // scripts behave the same, and says why pcl is refused.
+  info->add_option("--reader", options->reader, "fast: the project's loader (PCL's reference reader is not in this build)")
+      ->check(CLI::IsMember({"fast"}))
+      ->option_text("fast (default: fast)");
+#endif
   info->callback([&action, options] { action = [options] { return run_info(*options); }; });
 
   auto* convert = cmd->add_subcommand("convert", "Convert a PLY or PCD file to PLY (RTAB-Map's layout)");

@@ -4,10 +4,6 @@
 // ffmpeg. Included by cmd_replay.cpp only with HANDLOCO_HAS_RENDER (core stays free of
 // Vulkan: the replay calls back through ReplayOptions::on_step).
 
-#include <sys/wait.h>
-#include <unistd.h>
-#include <spawn.h>
-
 #include <charconv>
 #include <cstdlib>
 #include <fstream>
@@ -21,12 +17,12 @@
 
 #include "command.hpp"
 #include "handloco/io/atomic_file.hpp"
+#include "handloco/io/utf8_path.hpp"
 #include "handloco/render/cloud_loader.hpp"
 #include "handloco/vulkan/live_map.hpp"
 #include "handloco/vulkan/replay_frames.hpp"
 #include "path_option.hpp"
-
-extern char** environ;
+#include "run_program.hpp"
 
 namespace handloco::app {
 
@@ -80,34 +76,6 @@ inline void add_replay_render_options(CLI::App* cmd, ReplayRenderFlags& f) {
       ->option_text("FILE.mp4");
 }
 
-// The named program on PATH, or empty.
-inline std::filesystem::path find_on_path(const std::string& program) {
-  const char* path = std::getenv("PATH");
-  if (path == nullptr) return {};
-  std::string_view rest(path);
-  while (!rest.empty()) {
-    const auto colon = rest.find(':');
-    const std::filesystem::path candidate = std::filesystem::path(rest.substr(0, colon)) / program;
-    std::error_code error;
-    if (std::filesystem::is_regular_file(candidate, error) && ::access(candidate.c_str(), X_OK) == 0) return candidate;
-    if (colon == std::string_view::npos) break;
-    rest.remove_prefix(colon + 1);
-  }
-  return {};
-}
-
-// Runs argv (no shell, so no quoting of paths); returns the exit status, -1 if it could not start.
-inline int run_program(const std::vector<std::string>& args) {
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  if (posix_spawnp(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return -1;
-  int status = 0;
-  if (waitpid(pid, &status, 0) < 0) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
 // Encodes exactly the frames written (an ffconcat list, so stale frames in DIR are left out)
 // at the capture's rate over --every, to a temporary name, then renames it into place.
 inline void encode_video(const vulkan::ReplayFrameWriter& frames, const ReplayRenderFlags& f) {
@@ -124,15 +92,16 @@ inline void encode_video(const vulkan::ReplayFrameWriter& frames, const ReplayRe
     for (const auto& file : files) {
       // ffconcat quoting: inside '...' nothing is special, so a ' closes, is escaped, reopens.
       std::string quoted;
-      for (char c : std::filesystem::absolute(file).string()) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      for (char c : utf8_of(std::filesystem::absolute(file))) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
       out.stream() << "file '" << quoted << "'\nduration " << 1.0 / fps << '\n';
     }
     out.commit();
   }
-  const std::filesystem::path temporary = f.video.string() + ".tmp";
-  const int status = run_program({"ffmpeg", "-y", "-loglevel", "error", "-f", "concat", "-safe", "0", "-i", list.string(),
+  std::filesystem::path temporary = f.video;
+  temporary += ".tmp";
+  const int status = run_program({"ffmpeg", "-y", "-loglevel", "error", "-f", "concat", "-safe", "0", "-i", utf8_of(list),
                                   "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-r", std::to_string(fps), "-c:v", "libx264",
-                                  "-pix_fmt", "yuv420p", "-f", "mp4", temporary.string()});
+                                  "-pix_fmt", "yuv420p", "-f", "mp4", utf8_of(temporary)});
   if (status != 0) {
     std::error_code ignored;
     std::filesystem::remove(temporary, ignored);

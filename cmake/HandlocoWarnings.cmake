@@ -1,5 +1,15 @@
 # handloco_warnings(target): the project's warning level on one of its own targets.
+# GCC and Clang (every tested build, MinGW included); MSVC (the vcpkg route in
+# docs/quest-link.md, not built here) gets its nearest equivalents: /W4 with standard
+# conformance, sources read as UTF-8, __cplusplus telling the truth.
 function(handloco_warnings target)
+  if(MSVC)
+    target_compile_options(${target} PRIVATE /W4 /permissive- /utf-8 /Zc:__cplusplus)
+    if(HANDLOCO_WERROR)
+      target_compile_options(${target} PRIVATE /WX)
+    endif()
+    return()
+  endif()
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
     -Wno-sign-conversion -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual)
   if(HANDLOCO_WERROR)

@@ -97,11 +97,30 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND CMAKE_SYSTEM_PROCESSOR MATCHES 
     list(APPEND avx2_flags -Wa,-muse-unaligned-vector-move)
   endif()
   set_source_files_properties(src/pipe/cpu_kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "${avx2_flags}")
+elseif(MSVC)
+  set_source_files_properties(src/pipe/cpu_kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS /arch:AVX2)
 endif()
 # stb (Debian libstb-dev) is header-only and private: png.cpp and plot.cpp use it,
 # no public header includes it, so the installed package does not need it.
-find_path(HANDLOCO_STB_INCLUDE_DIR stb/stb_image_write.h REQUIRED DOC "stb headers (Debian libstb-dev)")
-target_include_directories(handloco_core SYSTEM PRIVATE ${HANDLOCO_STB_INCLUDE_DIR})
+# Debian installs them as <stb/...>; vcpkg's port installs them flat: then a folder of
+# one-line forwards gives the code its <stb/...> names. HANDLOCO_STB_INCLUDE_DIRS: what a
+# target that includes stb adds (tests/support too).
+find_path(HANDLOCO_STB_INCLUDE_DIR stb/stb_image_write.h DOC "stb headers (Debian libstb-dev)")
+if(HANDLOCO_STB_INCLUDE_DIR)
+  set(stb_dirs ${HANDLOCO_STB_INCLUDE_DIR})
+else()
+  find_path(HANDLOCO_STB_FLAT_INCLUDE_DIR stb_image_write.h DOC "stb headers installed flat (vcpkg's stb)")
+  if(NOT HANDLOCO_STB_FLAT_INCLUDE_DIR)
+    message(FATAL_ERROR "stb not found: Debian libstb-dev (stb/stb_image_write.h) or vcpkg's stb (stb_image_write.h)")
+  endif()
+  set(forwards ${CMAKE_BINARY_DIR}/stb-forwards)
+  foreach(header IN ITEMS stb_image_write.h stb_easy_font.h stb_image.h)
+    file(CONFIGURE OUTPUT ${forwards}/stb/${header} CONTENT "#include <${header}>\n" @ONLY)
+  endforeach()
+  set(stb_dirs ${forwards} ${HANDLOCO_STB_FLAT_INCLUDE_DIR})
+endif()
+set(HANDLOCO_STB_INCLUDE_DIRS ${stb_dirs} CACHE INTERNAL "stb's include folders")
+target_include_directories(handloco_core SYSTEM PRIVATE ${HANDLOCO_STB_INCLUDE_DIRS})
 
 install(TARGETS handloco_core EXPORT handlocoTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

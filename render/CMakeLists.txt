@@ -7,6 +7,7 @@ add_library(handloco_render
   src/point_cloud.cpp
   # loading: headers, the shared decoder, formats
   src/binary_file.cpp
+  $<IF:$<BOOL:${WIN32}>,src/binary_file_win32.cpp,src/binary_file_posix.cpp>  # the platform's positioned reads
   src/header_text.cpp
   src/cloud_fields.cpp
   src/point_decoder.cpp
@@ -35,18 +36,24 @@ handloco_warnings(handloco_render)
 # PCL 1.13, the reference reader: its imported targets make its headers SYSTEM
 # (they do not pass -Wpedantic). One translation unit; ~10 s to compile.
 # PCL's io pulls in VTK, whose MPI target needs the C language enabled.
-enable_language(C)
-find_package(PCL 1.13 REQUIRED COMPONENTS common io)
-add_library(handloco_pcl_reference src/pcl_reference.cpp)
-add_library(handloco::pcl_reference ALIAS handloco_pcl_reference)
-target_link_libraries(handloco_pcl_reference PUBLIC handloco::render PRIVATE pcl_common pcl_io)
-handloco_warnings(handloco_pcl_reference)
+# The Windows build has no PCL (Debian has none for MinGW): the reader is only a
+# test and benchmark reference, and those comparisons run in the Linux builds.
+if(NOT WIN32)
+  enable_language(C)
+  find_package(PCL 1.13 REQUIRED COMPONENTS common io)
+  add_library(handloco_pcl_reference src/pcl_reference.cpp)
+  add_library(handloco::pcl_reference ALIAS handloco_pcl_reference)
+  target_link_libraries(handloco_pcl_reference PUBLIC handloco::render PRIVATE pcl_common pcl_io)
+  handloco_warnings(handloco_pcl_reference)
+endif()
 
 # The Vulkan renderer: its own library, handloco_vulkan (render/vulkan/CMakeLists.txt).
 add_subdirectory(vulkan)
 
 # The loading benchmark lives in bench/cloud but needs these targets.
-add_subdirectory(${PROJECT_SOURCE_DIR}/bench/cloud ${PROJECT_BINARY_DIR}/bench/cloud)
+if(NOT WIN32)  # it measures against PCL and forks a child per run
+  add_subdirectory(${PROJECT_SOURCE_DIR}/bench/cloud ${PROJECT_BINARY_DIR}/bench/cloud)
+endif()
 # The Vulkan rendering benchmark (bench/render), with the other benchmarks only.
 if(HANDLOCO_BUILD_BENCH)
   add_subdirectory(${PROJECT_SOURCE_DIR}/bench/render ${PROJECT_BINARY_DIR}/bench/render)

@@ -3,7 +3,7 @@ include(TestCases.cmake)  # each test's own output folder, handloco_cli_case
 # Helpers shared by the suites (tests/support): reading PNGs back.
 add_library(handloco_test_support STATIC support/png_reader.cpp)
 target_link_libraries(handloco_test_support PUBLIC handloco::core)
-target_include_directories(handloco_test_support SYSTEM PRIVATE ${HANDLOCO_STB_INCLUDE_DIR})
+target_include_directories(handloco_test_support SYSTEM PRIVATE ${HANDLOCO_STB_INCLUDE_DIRS})
 handloco_warnings(handloco_test_support)
 
 # ../shared holds real recordings; tests that need it skip (with a message) when it is absent.
@@ -41,6 +41,7 @@ handloco_test(test_fuzz_regressions fuzz/test_fuzz_regressions.cpp fuzz/fuzz_cor
 target_include_directories(test_fuzz_regressions PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
 
 add_subdirectory(cli)
+add_subdirectory(app)  # app/'s platform seams (run_program.hpp)
 # The structure checks read the source tree and the registered tests' command lines, which
 # are the same on every platform; a cross build leaves them to the native one.
 if(NOT CMAKE_CROSSCOMPILING)
@@ -48,6 +49,10 @@ if(NOT CMAKE_CROSSCOMPILING)
 endif()
 if(HANDLOCO_WITH_RENDER)
   add_subdirectory(render)
+endif()
+# The native builds' xr tests are added by xr/ (tests/xr); the Windows build's run under Wine.
+if(HANDLOCO_WITH_XR AND CMAKE_CROSSCOMPILING)
+  add_subdirectory(xr/windows)
 endif()
 # Debian's ROS 1 end to end (roscore, pointcloud_to_pcd): only where it is installed (scripts/setup --ros).
 if(HANDLOCO_WITH_ROS)

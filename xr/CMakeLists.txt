@@ -5,16 +5,29 @@
 #                    loop, hand trackers -> core's Pipeline.
 # core/ never sees OpenXR; render/ never sees OpenXR.
 
-# Debian's OpenXR 1.0.20 ships no CMake package: headers + openxr.pc.
-find_package(PkgConfig QUIET)
-if(PkgConfig_FOUND)
-  pkg_check_modules(OPENXR QUIET IMPORTED_TARGET openxr)
+if(WIN32 AND CMAKE_CROSSCOMPILING)
+  # The Windows loader is built from Debian's OpenXR SDK sources (cmake/windows/OpenXRLoader.cmake);
+  # the headers are Debian's, staged (the same 1.0.20).
+  set(HANDLOCO_OPENXR_INCLUDE_DIR ${HANDLOCO_WINDOWS_STAGE}/include)
+  set(HANDLOCO_OPENXR_LOADER handloco::openxr_loader)
+else()
+  find_package(OpenXR CONFIG QUIET)  # vcpkg's openxr-loader (docs/quest-link.md); Debian has none
 endif()
-find_path(HANDLOCO_OPENXR_INCLUDE_DIR openxr/openxr.h openxr/openxr_reflection.h HINTS ${OPENXR_INCLUDE_DIRS})
-find_library(HANDLOCO_OPENXR_LOADER NAMES openxr_loader HINTS ${OPENXR_LIBRARY_DIRS})
-if(NOT HANDLOCO_OPENXR_INCLUDE_DIR OR NOT HANDLOCO_OPENXR_LOADER)
-  message(FATAL_ERROR "OpenXR not found (openxr/openxr.h, libopenxr_loader): install the Debian packages "
-                      "libopenxr-dev and libopenxr-loader1 (scripts/setup --full)")
+if(TARGET OpenXR::openxr_loader AND NOT HANDLOCO_OPENXR_LOADER)
+  set(HANDLOCO_OPENXR_LOADER OpenXR::openxr_loader)
+  get_target_property(HANDLOCO_OPENXR_INCLUDE_DIR OpenXR::headers INTERFACE_INCLUDE_DIRECTORIES)
+elseif(NOT HANDLOCO_OPENXR_LOADER)
+  # Debian's OpenXR 1.0.20 ships no CMake package: headers + openxr.pc.
+  find_package(PkgConfig QUIET)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(OPENXR QUIET IMPORTED_TARGET openxr)
+  endif()
+  find_path(HANDLOCO_OPENXR_INCLUDE_DIR openxr/openxr.h openxr/openxr_reflection.h HINTS ${OPENXR_INCLUDE_DIRS})
+  find_library(HANDLOCO_OPENXR_LOADER NAMES openxr_loader HINTS ${OPENXR_LIBRARY_DIRS})
+  if(NOT HANDLOCO_OPENXR_INCLUDE_DIR OR NOT HANDLOCO_OPENXR_LOADER)
+    message(FATAL_ERROR "OpenXR not found (openxr/openxr.h, libopenxr_loader): install the Debian packages "
+                        "libopenxr-dev and libopenxr-loader1 (scripts/setup --full)")
+  endif()
 endif()
 add_library(handloco_openxr_headers INTERFACE)
 target_include_directories(handloco_openxr_headers SYSTEM INTERFACE ${HANDLOCO_OPENXR_INCLUDE_DIR})
@@ -28,7 +41,7 @@ add_library(handloco_xr
   src/xr_session.cpp
   src/xr_hands.cpp
   src/xr_app.cpp
-  src/stop_signals.cpp
+  $<IF:$<BOOL:${WIN32}>,src/stop_signals_win32.cpp,src/stop_signals_posix.cpp>  # Ctrl-C and the like
   src/xr_vulkan_device.cpp
   src/xr_swapchain.cpp
   src/xr_eye_views.cpp
@@ -45,8 +58,9 @@ target_link_libraries(handloco_xr PUBLIC handloco::core
 handloco_warnings(handloco_xr)
 
 # tests/xr: xr/ comes before the top directory's tests/ (and its
-# enable_testing), so it sets up testing and GTest for itself here.
-if(HANDLOCO_BUILD_TESTS)
+# enable_testing), so it sets up testing and GTest for itself here. The Windows
+# build's xr tests (tests/xr/windows) are added by tests/ instead.
+if(HANDLOCO_BUILD_TESTS AND NOT CMAKE_CROSSCOMPILING)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)

@@ -1,6 +1,7 @@
 # dist/handloco-windows-x64.zip (scripts/package-windows): CPack's ZIP generator over the
-# `package` component only (handloco.exe, the shipped models, the demo capture, the bundled
-# scene, the quick start); the library, headers and CMake package stay out of it.
+# `package` component only (handloco.exe, openxr_loader.dll, the replay runtime, the shipped
+# models, the demo capture, the bundled scene, the quick start); the library, headers and
+# CMake package stay out of it.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/models/ DESTINATION assets/models COMPONENT package
   FILES_MATCHING PATTERN "gesture-*.json" PATTERN "evaluation" EXCLUDE)
 install(FILES ${PROJECT_SOURCE_DIR}/assets/captures/demo.capture.csv ${PROJECT_SOURCE_DIR}/assets/captures/demo.events.csv
@@ -8,6 +9,15 @@ install(FILES ${PROJECT_SOURCE_DIR}/assets/captures/demo.capture.csv ${PROJECT_S
 install(FILES ${PROJECT_SOURCE_DIR}/assets/scenes/warehouse.ply ${PROJECT_SOURCE_DIR}/assets/scenes/warehouse.json
   DESTINATION assets/scenes COMPONENT package)
 install(FILES ${CMAKE_CURRENT_LIST_DIR}/QUICKSTART.txt DESTINATION . COMPONENT package)
+if(HANDLOCO_WITH_XR)
+  # `handloco xr`: the OpenXR loader beside handloco.exe (Windows looks there first), and the
+  # replay runtime in a folder of its own, its manifest naming the DLL beside it, so the
+  # package tries the live path without a headset from wherever it is unpacked.
+  install(FILES ${HANDLOCO_WINDOWS_OPENXR_LOADER_DLL} DESTINATION . COMPONENT package)
+  install(TARGETS handloco_replay_runtime LIBRARY DESTINATION replay-runtime COMPONENT package)  # a MODULE: LIBRARY
+  install(FILES ${PROJECT_BINARY_DIR}/xr/replay_runtime/handloco_replay_runtime.json DESTINATION replay-runtime
+    COMPONENT package)
+endif()
 
 set(CPACK_GENERATOR ZIP)
 set(CPACK_STRIP_FILES ON)  # the debug info (RelWithDebInfo) stays in the build tree

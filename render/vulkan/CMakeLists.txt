@@ -51,4 +51,6 @@ target_link_libraries(handloco_vulkan PUBLIC handloco::render PRIVATE Vulkan::Vu
 handloco_warnings(handloco_vulkan)
 # Vulkan's C idiom `VkFooCreateInfo info{VK_STRUCTURE_TYPE_FOO_CREATE_INFO};` sets sType and
 # value-initialises (zeroes) the rest, which is what is meant; -Wextra calls it a missing initializer.
-target_compile_options(handloco_vulkan PRIVATE -Wno-missing-field-initializers)
+if(NOT MSVC)
+  target_compile_options(handloco_vulkan PRIVATE -Wno-missing-field-initializers)
+endif()

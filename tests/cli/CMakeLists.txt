@@ -387,6 +387,7 @@ if(WIN32 AND CMAKE_CROSSCOMPILING)
   add_test(NAME cli.windows_package_runs_unpacked COMMAND ${CMAKE_COMMAND}
     -DCPACK=${CMAKE_CPACK_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DOBJDUMP=${CMAKE_OBJDUMP}
     "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DOUT_DIR=${package_dir}
+    -DREGISTER=${PROJECT_SOURCE_DIR}/tests/xr/windows/RegisterInWine.cmake
     -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckWindowsPackage.cmake)
   set_tests_properties(cli.windows_package_runs_unpacked PROPERTIES TIMEOUT 300)
 endif()

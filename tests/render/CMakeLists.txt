@@ -1,16 +1,24 @@
 # render/ tests: loaders against crafted and hostile files and against PCL,
 # voxel downsampling, the bundled scene, and the `handloco cloud` command.
 
+# The Windows build has no PCL: there the comparisons with it are left out (HANDLOCO_HAS_PCL),
+# and the Linux builds keep them.
 function(handloco_render_test name)
   handloco_test(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE handloco::render handloco::pcl_reference)
+  target_link_libraries(${name} PRIVATE handloco::render)
+  if(TARGET handloco::pcl_reference)
+    target_link_libraries(${name} PRIVATE handloco::pcl_reference)
+    target_compile_definitions(${name} PRIVATE HANDLOCO_HAS_PCL=1)
+  endif()
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 endfunction()
 
 handloco_render_test(test_lzf test_lzf.cpp)
 handloco_render_test(test_ply_loading test_ply_loading.cpp)
 handloco_render_test(test_pcd_loading test_pcd_loading.cpp)
-handloco_render_test(test_pcl_agreement test_pcl_agreement.cpp)
+if(TARGET handloco::pcl_reference)
+  handloco_render_test(test_pcl_agreement test_pcl_agreement.cpp)
+endif()
 handloco_render_test(test_voxel_downsample test_voxel_downsample.cpp)
 handloco_render_test(test_warehouse_scene test_warehouse_scene.cpp)
 handloco_render_test(test_cloud_corruption test_cloud_corruption.cpp)
@@ -31,7 +39,11 @@ cloud_cli_case(info_help EXIT 0 STDOUT "--voxel.*--reader" ARGS cloud info --hel
 cloud_cli_case(scene_help EXIT 0 STDOUT "--out.*--seed.*--spacing" ARGS cloud scene --help)
 cloud_cli_case(info_scene EXIT 0 STDOUT "format: ply binary_little_endian \\(fast path\\).*non-finite dropped: 0.*normals: yes"
   ARGS cloud info ${scene})
-cloud_cli_case(info_scene_pcl EXIT 0 STDOUT "reader: pcl.*points: [0-9]+" ARGS cloud info ${scene} --reader pcl)
+if(TARGET handloco::pcl_reference)
+  cloud_cli_case(info_scene_pcl EXIT 0 STDOUT "reader: pcl.*points: [0-9]+" ARGS cloud info ${scene} --reader pcl)
+else()
+  cloud_cli_case(info_scene_pcl_not_in_build EXIT 2 STDERR "--reader.*pcl not in \\{fast\\}" ARGS cloud info ${scene} --reader pcl)
+endif()
 cloud_cli_case(info_voxel EXIT 0 STDOUT "after voxel 0.1 m: [0-9]+" ARGS cloud info ${scene} --voxel 0.1)
 cloud_cli_case(info_missing EXIT 1 STDERR "no_such\\.ply: file does not exist" ARGS cloud info <out>/no_such.ply)
 cloud_cli_case(info_not_a_cloud EXIT 1 STDERR "CMakeLists\\.txt: neither PLY" ARGS cloud info ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
@@ -132,10 +144,15 @@ replay_render_case(replay_missing_cloud EXIT 1 STDERR "no_such\\.ply: file does 
 # No ffmpeg on PATH (PATH emptied for this test): a clear error before any work.
 replay_render_case(replay_video_needs_ffmpeg EXIT 1 STDERR "--video needs ffmpeg on PATH"
   ARGS ${replay_args} --render <out>/x --video <out>/replay.mp4)
-handloco_test_output(no_ffmpeg cli.render_replay_video_needs_ffmpeg)
-set_property(TEST cli.render_replay_video_needs_ffmpeg APPEND PROPERTY ENVIRONMENT PATH=${no_ffmpeg}/no_such_dir)
-find_program(HANDLOCO_FFMPEG ffmpeg)
-if(HANDLOCO_FFMPEG)
+# (Under Wine the Windows PATH never holds the host's ffmpeg, and the emulator needs the host's PATH.)
+if(NOT CMAKE_CROSSCOMPILING)
+  handloco_test_output(no_ffmpeg cli.render_replay_video_needs_ffmpeg)
+  set_property(TEST cli.render_replay_video_needs_ffmpeg APPEND PROPERTY ENVIRONMENT PATH=${no_ffmpeg}/no_such_dir)
+  find_program(HANDLOCO_FFMPEG ffmpeg)
+endif()
+# The video needs an ffmpeg of the build's platform: the host's, in the native builds (the Windows
+# build's spawning is tested by test_run_program with a program of its own).
+if(HANDLOCO_FFMPEG AND NOT CMAKE_CROSSCOMPILING)
   replay_render_case(replay_video EXIT 0 STDOUT "video -> .*replay\\.mp4" FILES <out>/replay.mp4
     ARGS ${replay_args} --render <out>/frames --every 30 --size 96x64 --cloud ${scene} --voxel 0.1
     --video <out>/replay.mp4)

@@ -10,7 +10,9 @@
 
 #include "cloud_test_support.hpp"
 #include "handloco/render/cloud_loader.hpp"
+#if HANDLOCO_HAS_PCL
 #include "handloco/render/pcl_reference.hpp"
+#endif
 #include "handloco/render/ply_writer.hpp"
 
 namespace handloco::render {
@@ -43,9 +45,11 @@ class Corruption : public ::testing::TestWithParam<const char*> {
     if (kind == "ply_binary") write_ply(cloud, path, {PlyEncoding::BinaryLittleEndian, true, "x"});
     if (kind == "ply_big_endian") write_ply(cloud, path, {PlyEncoding::BinaryBigEndian, false, "x"});
     if (kind == "ply_ascii") write_ply(cloud, path, {PlyEncoding::Ascii, false, "x"});
+#if HANDLOCO_HAS_PCL
     if (kind == "pcd_binary") save_point_cloud_with_pcl(cloud, path, PclFileFormat::PcdBinary);
     if (kind == "pcd_compressed") save_point_cloud_with_pcl(cloud, path, PclFileFormat::PcdBinaryCompressed);
     if (kind == "pcd_ascii") save_point_cloud_with_pcl(cloud, path, PclFileFormat::PcdAscii);
+#endif
     return read_all(path);
   }
   std::filesystem::path dir_ = handloco::test::output_dir();
@@ -77,8 +81,14 @@ TEST_P(Corruption, RandomByteChanges) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Formats, Corruption,
-                         ::testing::Values("ply_binary", "ply_big_endian", "ply_ascii", "pcd_binary", "pcd_compressed", "pcd_ascii"),
+// The PCD originals are PCL's own files: the Windows build, which has no PCL, leaves them out.
+const char* const kFormats[] = {"ply_binary", "ply_big_endian", "ply_ascii",
+#if HANDLOCO_HAS_PCL
+                                "pcd_binary", "pcd_compressed", "pcd_ascii",
+#endif
+};
+
+INSTANTIATE_TEST_SUITE_P(Formats, Corruption, ::testing::ValuesIn(kFormats),
                          [](const ::testing::TestParamInfo<const char*>& param) { return std::string(param.param); });
 
 }  // namespace

@@ -13,7 +13,9 @@
 #include "cloud_test_support.hpp"
 #include "core/shared_data.hpp"
 #include "handloco/render/cloud_loader.hpp"
+#if HANDLOCO_HAS_PCL
 #include "handloco/render/pcl_reference.hpp"
+#endif
 
 namespace handloco::render {
 namespace {
@@ -169,12 +171,14 @@ TEST(PcdLoading, RealOfficeFrameMatchesPcl) {
   EXPECT_EQ(report.non_finite_dropped, 640u * 480u - 254456u);
   EXPECT_THAT(report.fields, ::testing::ElementsAre("x", "y", "z", "rgb"));
 
+#if HANDLOCO_HAS_PCL  // the Windows build has no PCL; the Linux builds compare
   const PointCloud reference = load_point_cloud_with_pcl(path);
   EXPECT_TRUE(test::same_cloud(cloud, reference));
   // A few values as PCL reads them, spread over the frame.
   for (std::size_t i : {std::size_t{0}, cloud.size() / 3, cloud.size() / 2, cloud.size() - 1}) {
     EXPECT_EQ(cloud.vertices[i], reference.vertices[i]) << "point " << i;
   }
+#endif
   // A plausible indoor frame: metres in front of the camera, not all one colour.
   const Aabb box = bounding_box(cloud);
   EXPECT_GT(box.min.z(), 0.3f);

@@ -13,7 +13,9 @@
 
 #include "cloud_test_support.hpp"
 #include "handloco/render/cloud_loader.hpp"
+#if HANDLOCO_HAS_PCL
 #include "handloco/render/pcl_reference.hpp"
+#endif
 #include "handloco/render/warehouse_scene.hpp"
 
 namespace handloco::render {
@@ -142,8 +144,9 @@ TEST(WarehouseScene, BundledFileIsTheSeedOneSceneAndFitsTheBudget) {
   EXPECT_EQ(std::filesystem::file_size(kBundled) - 31 * bundled.size() < 1000, true) << "RTAB-Map layout: 31 B/point";
   // Tolerances only against another platform's floating point; on this one it is exact.
   EXPECT_TRUE(test::same_cloud(bundled, default_scene().cloud, 1e-5f));
-  // PCL reads it as RTAB-Map's own exports.
+#if HANDLOCO_HAS_PCL  // PCL reads it as RTAB-Map's own exports (the Windows build has no PCL)
   EXPECT_TRUE(test::same_cloud(load_point_cloud_with_pcl(kBundled), bundled));
+#endif
 
   std::ifstream in(std::filesystem::path(kBundled).replace_extension(".json"));
   ASSERT_TRUE(in) << "the scene's description is missing";

@@ -12,10 +12,16 @@ namespace handloco::vulkan::testing {
 
 namespace {
 
-constexpr const char* kLavapipe = "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json";
+[[maybe_unused]] constexpr const char* kLavapipe = "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json";
 
 RendererOptions checked(RendererOptions options, const std::shared_ptr<std::vector<std::string>>& messages) {
+#ifdef _WIN32
+  // Wine's vulkan-1.dll offers no layers (vkEnumerateInstanceLayerProperties gives none), so
+  // the Windows run draws unvalidated; the Linux builds run the same tests with the layer.
+  options.validation = false;
+#else
   options.validation = true;
+#endif
   options.on_message = [messages](std::string_view message) { messages->emplace_back(message); };
   return options;
 }
@@ -23,16 +29,25 @@ RendererOptions checked(RendererOptions options, const std::shared_ptr<std::vect
 }  // namespace
 
 void VkTest::SetUp() {
+#ifndef _WIN32
   // The goldens are lavapipe's: pin the driver unless the caller chose one.
   if (std::getenv("VK_ICD_FILENAMES") == nullptr) {
     if (!std::filesystem::exists(kLavapipe)) GTEST_SKIP() << "lavapipe (" << kLavapipe << ") is not installed: mesa-vulkan-drivers";
     ::setenv("VK_ICD_FILENAMES", kLavapipe, 1);
   }
+#endif
   try {
     renderer = std::make_unique<Renderer>(checked({}, messages));
   } catch (const VulkanUnavailable& error) {
     GTEST_SKIP() << "Vulkan is not usable here: " << error.what();
   }
+#ifdef _WIN32
+  // Under Wine, VK_ICD_FILENAMES belongs to the host's Vulkan loader and is not in the Windows
+  // environment (cmake/windows/wine-run sets it there): check the device itself.
+  if (renderer->device_name().find("llvmpipe") == std::string::npos) {
+    GTEST_SKIP() << "the goldens are lavapipe's; this device is " << renderer->device_name();
+  }
+#endif
 }
 
 std::unique_ptr<Renderer> VkTest::make_renderer(RendererOptions options) {

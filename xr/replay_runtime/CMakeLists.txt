@@ -28,21 +28,37 @@ add_library(handloco_replay_runtime MODULE
 )
 target_link_libraries(handloco_replay_runtime PRIVATE handloco_replay_timeline handloco_openxr_headers Vulkan::Vulkan)
 # Only xrNegotiateLoaderRuntimeInterface leaves the library: everything else the
-# loader reaches through xrGetInstanceProcAddr.
-set_target_properties(handloco_replay_runtime PROPERTIES
-  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON PREFIX "lib")
-target_link_options(handloco_replay_runtime PRIVATE
-  -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map -Wl,--no-undefined)
-set_property(TARGET handloco_replay_runtime APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exports.map)
+# loader reaches through xrGetInstanceProcAddr. ELF: a version script; Windows: a .def
+# (GNU ld exports only what it lists once a .def is given).
+set_target_properties(handloco_replay_runtime PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+if(WIN32)
+  target_sources(handloco_replay_runtime PRIVATE exports.def)
+  set_target_properties(handloco_replay_runtime PROPERTIES PREFIX "")
+  if(MINGW)
+    target_link_options(handloco_replay_runtime PRIVATE -Wl,--no-undefined)
+  endif()
+else()
+  set_target_properties(handloco_replay_runtime PROPERTIES PREFIX "lib")
+  target_link_options(handloco_replay_runtime PRIVATE
+    -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map -Wl,--no-undefined)
+  set_property(TARGET handloco_replay_runtime APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exports.map)
+endif()
 handloco_warnings(handloco_replay_runtime)
 
-# The manifest, next to the library (absolute library_path: it works from any directory).
+# The manifest, next to the library. Linux: the library's absolute path (it works from any
+# directory). Windows: the file name alone with ".\\", which the loader takes relative
+# to the manifest's own folder, so the manifest works wherever the package is unpacked.
+if(WIN32)
+  set(library_path ".\\\\$<TARGET_FILE_NAME:handloco_replay_runtime>")
+else()
+  set(library_path "$<TARGET_FILE:handloco_replay_runtime>")
+endif()
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/handloco_replay_runtime.json CONTENT
 "{
     \"file_format_version\": \"1.0.0\",
     \"runtime\": {
         \"name\": \"handloco replay runtime\",
-        \"library_path\": \"$<TARGET_FILE:handloco_replay_runtime>\"
+        \"library_path\": \"${library_path}\"
     }
 }
 ")

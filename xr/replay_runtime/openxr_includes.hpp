@@ -47,7 +47,14 @@ struct XrNegotiateRuntimeRequest {
 // The loader <-> runtime interface version this runtime speaks.
 #define XR_CURRENT_LOADER_RUNTIME_VERSION 1
 
-__attribute__((visibility("default"))) XrResult xrNegotiateLoaderRuntimeInterface(
+// The one export (ELF: default visibility under -fvisibility=hidden; Windows: exports.def lists
+// it, and dllexport says so here too).
+#ifdef _WIN32
+#define HANDLOCO_RUNTIME_EXPORT __declspec(dllexport)
+#else
+#define HANDLOCO_RUNTIME_EXPORT __attribute__((visibility("default")))
+#endif
+HANDLOCO_RUNTIME_EXPORT XrResult xrNegotiateLoaderRuntimeInterface(
     const XrNegotiateLoaderInfo* loaderInfo, XrNegotiateRuntimeRequest* runtimeRequest);
 
 }  // extern "C"

@@ -7,9 +7,9 @@
 #include <string_view>
 #include <cmath>
 #include <cstdlib>
-#include <cstdio>
 #include <cstring>
 #include <exception>
+#include <fstream>
 #include <iostream>
 
 namespace handloco::replay_runtime {
@@ -60,9 +60,7 @@ bool read_frames(Instance& instance) {
   const std::filesystem::path probe = dir / ".handloco_replay_probe";
   bool writable = !error && std::filesystem::is_directory(dir, error);
   if (writable) {
-    std::FILE* file = std::fopen(probe.c_str(), "wb");
-    writable = file != nullptr;
-    if (file != nullptr) std::fclose(file);
+    writable = static_cast<bool>(std::ofstream(probe, std::ios::binary));  // a path, not a char*: Windows too
     std::filesystem::remove(probe, error);
   }
   if (!writable) {

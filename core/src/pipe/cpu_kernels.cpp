@@ -7,6 +7,10 @@
 
 #include "cpu_kernel_table.hpp"
 
+#if defined(_MSC_VER) && !defined(__clang__)
+#include <intrin.h>
+#endif
+
 namespace handloco {
 
 namespace {
@@ -17,6 +21,17 @@ bool cpu_runs_avx2_fma() {
   // registers), not only CPUID's bits. It works on MinGW too (no ifunc needed).
   __builtin_cpu_init();
   return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+#elif defined(_MSC_VER) && defined(_M_X64)
+  // MSVC (the vcpkg route, not built here): CPUID for FMA, OSXSAVE, AVX and AVX2, and XGETBV
+  // for the OS saving the ymm registers, which is what libgcc checks above.
+  int info[4];
+  __cpuid(info, 0);
+  if (info[0] < 7) return false;
+  __cpuid(info, 1);
+  const bool fma = (info[2] & (1 << 12)) != 0, osxsave = (info[2] & (1 << 27)) != 0, avx = (info[2] & (1 << 28)) != 0;
+  if (!fma || !osxsave || !avx || (_xgetbv(0) & 0x6) != 0x6) return false;
+  __cpuidex(info, 7, 0);
+  return (info[1] & (1 << 5)) != 0;
 #else
   return false;
 #endif

@@ -1,7 +1,8 @@
 #pragma once
-// A file read with positioned reads (pread): the loaders read the header once,
-// then stream the body through one reused buffer, so memory stays at the
-// loaded cloud plus one chunk whatever the file's size.
+// A file read with positioned reads (pread on POSIX, ReadFile at an offset on Windows:
+// binary_file_posix.cpp / binary_file_win32.cpp, one chosen by the build): the loaders
+// read the header once, then stream the body through one reused buffer, so memory stays
+// at the loaded cloud plus one chunk whatever the file's size.
 
 #include <algorithm>
 #include <cstddef>
@@ -29,8 +30,8 @@ class BinaryFile {
   std::string read_head(std::size_t max_bytes) const;
 
  private:
-  std::string name_;
-  int fd_ = -1;
+  std::string name_;  // UTF-8, for messages
+  std::intptr_t handle_ = -1;  // the descriptor (POSIX) or the HANDLE (Windows); -1 when closed
   std::uint64_t size_ = 0;
 };
 

@@ -1,3 +1,6 @@
+// The stop signals on POSIX: sigaction for SIGINT and SIGTERM (stop_signals_win32.cpp is the
+// Windows twin).
+
 #include "stop_signals.hpp"
 
 #include <csignal>

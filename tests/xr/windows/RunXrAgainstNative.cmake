@@ -1,0 +1,60 @@
+# One Windows `handloco.exe xr` run under Wine against the native build's `handloco xr --headless`
+# on the same capture, through each platform's own OpenXR loader, core validation layer and
+# replay runtime: the trajectories must agree (COMPARE: compare_trajectories, under EMULATOR),
+# the Windows run must show the validation layer loaded and no validation error and print
+# EXPECT; with GOLDEN, the Windows frame FRAME must match it (COMPARE_IMAGES) and OTHER_FRAME not.
+# NATIVE_ENV, WINDOWS_ENV: NAME=VALUE items; NATIVE_ARGS, WINDOWS_ARGS: arguments with
+# `<run>` for the run's folder; '|' joins each list.
+foreach(list IN ITEMS NATIVE_ENV WINDOWS_ENV NATIVE_ARGS WINDOWS_ARGS)
+  string(REPLACE "|" ";" ${list} "${${list}}")
+endforeach()
+file(REMOVE_RECURSE "${OUT_DIR}")
+file(MAKE_DIRECTORY "${OUT_DIR}")
+foreach(side IN ITEMS native windows)
+  string(TOUPPER ${side} upper)
+  set(args ${${upper}_ARGS})
+  list(TRANSFORM args REPLACE "<run>" "${OUT_DIR}/${side}")
+  set(env ${${upper}_ENV})
+  list(TRANSFORM env REPLACE "<run>" "${OUT_DIR}/${side}")
+  if(side STREQUAL "native")
+    set(command ${CMAKE_COMMAND} -E env ${env} ${NATIVE} ${args})
+  else()
+    set(command ${CMAKE_COMMAND} -E env ${env} ${EMULATOR} ${PROGRAM} ${args})
+  endif()
+  execute_process(COMMAND ${command} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  file(WRITE "${OUT_DIR}/${side}.log" "${command}\n--- stdout\n${out}\n--- stderr\n${err}")
+  if(NOT code EQUAL 0)
+    message(FATAL_ERROR "the ${side} run failed (exit ${code}): ${command}\n${out}\n${err}")
+  endif()
+  set(${side}_output "${out}${err}")
+endforeach()
+if(NOT windows_output MATCHES "Core Validation")
+  message(FATAL_ERROR "the Windows core validation layer did not load:\n${windows_output}")
+endif()
+if(windows_output MATCHES "VALID_ERROR")
+  message(FATAL_ERROR "the Windows core validation layer reported errors:\n${windows_output}")
+endif()
+if(DEFINED EXPECT AND NOT windows_output MATCHES "${EXPECT}")
+  message(FATAL_ERROR "the Windows run did not print '${EXPECT}':\n${windows_output}")
+endif()
+execute_process(COMMAND ${EMULATOR} ${COMPARE} ${OUT_DIR}/native/trajectory.csv ${OUT_DIR}/windows/trajectory.csv
+  RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message("trajectories: ${out}${err}")
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "the Windows xr trajectory is not the native one")
+endif()
+if(DEFINED GOLDEN)
+  execute_process(COMMAND ${EMULATOR} ${COMPARE_IMAGES} ${OUT_DIR}/windows/${FRAME} ${GOLDEN}
+    RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message("frame: ${out}${err}")
+  if(NOT code EQUAL 0)
+    message(FATAL_ERROR "the Windows frame ${FRAME} does not match ${GOLDEN}")
+  endif()
+  # The check can fail: the run's first frame (another moment of the demo) is not that golden.
+  execute_process(COMMAND ${EMULATOR} ${COMPARE_IMAGES} ${OUT_DIR}/windows/${OTHER_FRAME} ${GOLDEN}
+    RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message("another frame: ${out}${err}")
+  if(NOT code EQUAL 1)
+    message(FATAL_ERROR "compare_images did not tell ${OTHER_FRAME} from ${GOLDEN} (exit ${code})")
+  endif()
+endif()

@@ -4,13 +4,7 @@
 
 #include "run_program.hpp"
 
-#ifndef WIN32_LEAN_AND_MEAN
-#define WIN32_LEAN_AND_MEAN
-#endif
-#ifndef NOMINMAX
-#define NOMINMAX
-#endif
-#include <windows.h>
+#include "handloco/io/win32_api.hpp"
 
 #include <cstddef>
 #include <cwchar>

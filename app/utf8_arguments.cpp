@@ -1,13 +1,7 @@
 #include "utf8_arguments.hpp"
 
 #ifdef _WIN32
-#ifndef WIN32_LEAN_AND_MEAN
-#define WIN32_LEAN_AND_MEAN
-#endif
-#ifndef NOMINMAX  // libstdc++'s os_defines.h already defines it on MinGW
-#define NOMINMAX
-#endif
-#include <windows.h>
+#include "handloco/io/win32_api.hpp"
 #include <shellapi.h>  // CommandLineToArgvW
 #endif
 

@@ -5,13 +5,7 @@
 
 #include "handloco/render/binary_file.hpp"
 
-#ifndef WIN32_LEAN_AND_MEAN
-#define WIN32_LEAN_AND_MEAN
-#endif
-#ifndef NOMINMAX
-#define NOMINMAX
-#endif
-#include <windows.h>
+#include "handloco/io/win32_api.hpp"
 
 #include <string>
 

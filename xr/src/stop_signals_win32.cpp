@@ -10,13 +10,7 @@
 
 #include "stop_signals.hpp"
 
-#ifndef WIN32_LEAN_AND_MEAN
-#define WIN32_LEAN_AND_MEAN
-#endif
-#ifndef NOMINMAX
-#define NOMINMAX
-#endif
-#include <windows.h>
+#include "handloco/io/win32_api.hpp"
 
 #include <atomic>
 

@@ -33,13 +33,14 @@ add_library(handloco_core
   src/learn/reliability_diagram.cpp
   src/learn/evaluation.cpp
   src/learn/label_schedule.cpp
-  # io/: capture CSV v1, InputError, reading JSON files, atomic outputs, UTF-8 paths, PNG images and plots (stb, private)
+  # io/: capture CSV v1, InputError, reading JSON files, atomic outputs, UTF-8 paths and environment, PNG images and plots (stb, private)
   src/io/capture_reader.cpp
   src/io/text_line_reader.cpp
   src/io/capture_writer.cpp
   src/io/json_document.cpp
   src/io/atomic_file.cpp
   src/io/utf8_path.cpp
+  src/io/environment.cpp
   src/io/png.cpp
   src/io/plot.cpp
   # replay/: offline replay of a capture through the pipe, its outputs (trajectory file and plot), its

@@ -23,7 +23,7 @@ endfunction()
 
 # The core suite: tests/core/test_NAME.cpp, one executable test_NAME each, by stage.
 set(core_tests
-  capture utf8_path layouts label_schedule model_file import_common import_mediapipe import_handywork  # hand, io, import
+  capture utf8_path environment layouts label_schedule model_file import_common import_mediapipe import_handywork  # hand, io, import
   locomotion pipeline replay_hook gesture_filter one_euro comfort collision home config cpu_kernels  # pipe
   locomotion_properties plot trajectory_plot gesture_metrics metrics trainer                   # replay, learn
   operating_point calibration real_data_targets                                                # learn: eval's figures

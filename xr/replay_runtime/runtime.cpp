@@ -12,6 +12,9 @@
 #include <fstream>
 #include <iostream>
 
+#include "handloco/io/environment.hpp"
+#include "handloco/io/utf8_path.hpp"
+
 namespace handloco::replay_runtime {
 namespace {
 
@@ -52,9 +55,10 @@ bool read_frames(Instance& instance) {
     }
     instance.frames_every = n;
   }
-  const char* frames = std::getenv("HANDLOCO_REPLAY_FRAMES_DIR");
-  if (frames == nullptr || *frames == '\0') return true;
-  const std::filesystem::path dir = frames;
+  // Paths through the UTF-8 seams: a folder named in any script works on Windows too.
+  const std::string frames = environment_variable("HANDLOCO_REPLAY_FRAMES_DIR").value_or("");
+  if (frames.empty()) return true;
+  const std::filesystem::path dir = path_from_utf8(frames);
   std::error_code error;
   std::filesystem::create_directories(dir, error);
   const std::filesystem::path probe = dir / ".handloco_replay_probe";
@@ -190,8 +194,8 @@ void Instance::queue_state(XrSessionState state, XrTime time) {
 }
 
 std::unique_ptr<Instance> make_instance_from_environment() {
-  const char* capture = std::getenv("HANDLOCO_REPLAY_CAPTURE");
-  if (capture == nullptr || *capture == '\0') {
+  const std::string capture = environment_variable("HANDLOCO_REPLAY_CAPTURE").value_or("");
+  if (capture.empty()) {
     fail_message("HANDLOCO_REPLAY_CAPTURE is not set: set it to the capture CSV v1 file to replay");
     return nullptr;
   }
@@ -215,7 +219,7 @@ std::unique_ptr<Instance> make_instance_from_environment() {
   }
   if (!read_graphics_environment(*instance)) return nullptr;
   try {
-    instance->timeline = CaptureTimeline::load(capture);
+    instance->timeline = CaptureTimeline::load(path_from_utf8(capture));
   } catch (const std::exception& error) {
     fail_message(std::string("HANDLOCO_REPLAY_CAPTURE: ") + error.what());
     return nullptr;

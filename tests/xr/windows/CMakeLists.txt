@@ -9,9 +9,9 @@ handloco_test(test_replay_timeline ../test_replay_timeline.cpp)
 target_link_libraries(test_replay_timeline PRIVATE handloco_replay_timeline)
 target_include_directories(test_replay_timeline PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
-add_executable(compare_images compare_images.cpp)
-target_link_libraries(compare_images PRIVATE handloco_test_support)
-target_include_directories(compare_images PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+add_executable(compare_images compare_images.cpp ${PROJECT_SOURCE_DIR}/app/utf8_arguments.cpp)
+target_link_libraries(compare_images PRIVATE handloco_test_support shell32)  # CommandLineToArgvW
+target_include_directories(compare_images PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/app)
 handloco_warnings(compare_images)
 
 if(NOT HANDLOCO_NATIVE_HANDLOCO)
@@ -24,7 +24,9 @@ set(HANDLOCO_NATIVE_REPLAY_RUNTIME_JSON ${native_build}/xr/replay_runtime/handlo
   "The native build's replay runtime manifest, for the Windows xr tests' reference runs")
 set(native_layer_dir /usr/share/openxr/1/api_layers/explicit.d)
 
-set(demo ${PROJECT_SOURCE_DIR}/assets/captures/demo.capture.csv)
+# The demo, read from the folder with a non-ASCII name that tests/cli makes (the runtime takes
+# its paths from the environment through handloco/io/environment.hpp on Windows too).
+set(demo "${HANDLOCO_TEST_INPUT_ROOT}/ünïcødé-手/démo.capture.csv")
 set(model ${PROJECT_SOURCE_DIR}/assets/models/gesture-pose.json)
 set(scene ${PROJECT_SOURCE_DIR}/assets/scenes/warehouse.ply)
 # The same replay on both sides: the demo at its own rate (45 Hz), every frame a recorded row.
@@ -74,8 +76,8 @@ xr_windows_case(headless_equals_native
 xr_windows_case(graphics_matches_native_and_golden
   NATIVE_ARGS ${headless_args}
   WINDOWS_ARGS xr --model ${model} --out <run> --cloud ${scene} --voxel 0.05
-  WINDOWS_ENV ${windows_env} HANDLOCO_REPLAY_VIEW_SIZE=96x64 HANDLOCO_REPLAY_FRAMES_DIR=<run>/frames
+  WINDOWS_ENV ${windows_env} HANDLOCO_REPLAY_VIEW_SIZE=96x64 "HANDLOCO_REPLAY_FRAMES_DIR=<run>/bilder-é手"
     HANDLOCO_REPLAY_FRAMES_EVERY=300
   EXPECT "xr: 1350 frames drawn on llvmpipe"
   GOLDEN ${PROJECT_SOURCE_DIR}/tests/xr/golden/xr_demo_frame_000600.png
-  FRAME frames/frame_000600.png OTHER_FRAME frames/frame_000000.png)
+  FRAME bilder-é手/frame_000600.png OTHER_FRAME bilder-é手/frame_000000.png)

@@ -9,17 +9,22 @@
 #include <exception>
 #include <optional>
 
+#include "handloco/io/utf8_path.hpp"
 #include "support/png_reader.hpp"
+#include "utf8_arguments.hpp"
 
-int main(int argc, char** argv) {
+int main(int raw_argc, char** raw_argv) {
+  handloco::app::Utf8Arguments utf8(raw_argc, raw_argv);  // Windows: the names as typed, not ANSI
+  const int argc = utf8.argc();
+  char** argv = utf8.argv();
   if (argc != 3) {
     std::fprintf(stderr, "usage: compare_images ACTUAL.png EXPECTED.png\n");
     return 2;
   }
   std::optional<handloco::RgbImage> read_actual, read_expected;
   try {
-    read_actual = handloco::test::read_png_rgb(argv[1]);
-    read_expected = handloco::test::read_png_rgb(argv[2]);
+    read_actual = handloco::test::read_png_rgb(handloco::path_from_utf8(argv[1]));
+    read_expected = handloco::test::read_png_rgb(handloco::path_from_utf8(argv[2]));
   } catch (const std::exception& error) {
     std::fprintf(stderr, "compare_images: %s\n", error.what());
     return 2;

@@ -1,6 +1,10 @@
 # Benchmarks (Google Benchmark, Debian libbenchmark-dev): never part of the pass/fail suite.
 # bench/run-bench builds the `bench` preset and compares with the PyTorch peer.
-find_package(benchmark REQUIRED)
+if(WIN32 AND CMAKE_CROSSCOMPILING)
+  include(windows/GoogleBenchmark)  # no MinGW package in Debian: built from Debian's sources
+else()
+  find_package(benchmark REQUIRED)
+endif()
 
 add_library(handloco_bench_data_lib STATIC bench_data.cpp)
 target_link_libraries(handloco_bench_data_lib PUBLIC handloco::core)

@@ -195,7 +195,7 @@ int main(int argc, char** argv) {
       g_data_path = generated / "bench.capture.csv";
       bench::write_bench_capture(g_data_path);
     }
-    std::fprintf(stderr, "handloco_bench: data %s: %s\n", g_data_path.c_str(), describe(bench_data().data).c_str());
+    std::fprintf(stderr, "handloco_bench: data %s: %s\n", g_data_path.string().c_str(), describe(bench_data().data).c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "handloco_bench: %s\n", e.what());
     return 1;

@@ -1,6 +1,8 @@
 #!/usr/bin/python3
 """bench/run-bench's table: handloco (Google Benchmark JSON) against the PyTorch peer (pytorch_peer.py JSON).
 
+    bench_table.py FRAME.json TRAIN.json PYTORCH.json [HANDLOCO_COLUMN_TITLE]
+
 Both sides are timed the same way: mean time per call over a block of calls,
 median over repetitions; wall clock and process CPU time. On a machine shared
 with other work the CPU time is the fair figure (wall time then includes the
@@ -42,6 +44,7 @@ def both(wall, cpu, unit, digits=2):
 
 def main():
     frame_path, train_path, torch_path = sys.argv[1:4]
+    title = sys.argv[4] if len(sys.argv) > 4 else "handloco (C++, 1 thread)"
     context, frame = gbench(frame_path)
     _, train = gbench(train_path)
     with open(torch_path) as f:
@@ -91,12 +94,13 @@ def main():
                      f"{(p_cpu / p['epochs']) / (cpu / epochs):.1f}× CPU; Δacc {100 * (acc - p_acc):+.2f} pt "
                      f"(target ≥ 5× at ±0.5 pt)"))
 
-    load = context.get("load_avg", [])
+    # Google Benchmark reports no load average on Windows (a Windows build under Wine included).
+    load = ", ".join(f"{x:.1f}" for x in context.get("load_avg", [])) or "not reported"
     print(f"machine: {context.get('num_cpus')} CPUs at {context.get('mhz_per_cpu')} MHz, load average "
-          f"{', '.join(f'{x:.1f}' for x in load)} at the start; "
+          f"{load} at the start; "
           f"PyTorch {peer['torch']} with {peer['threads']} thread(s); data {peer['frames']} frames "
           f"({peer['train_frames']} train / {peer['validation_frames']} validation)\n")
-    print("| measurement | handloco (C++, 1 thread) | PyTorch peer | PyTorch ÷ handloco |")
+    print(f"| measurement | {title} | PyTorch peer | PyTorch ÷ handloco |")
     print("|---|---|---|---|")
     for r in rows:
         print("| " + " | ".join(r) + " |")

@@ -15,6 +15,11 @@ function(handloco_warnings target)
   if(HANDLOCO_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
+  # GCC 12 at -O3 (Release: the bench presets) reports -Wrestrict inside libstdc++'s own string
+  # concatenation (GCC bugs 105329, 105651: false positives), which -Werror makes fatal.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-Wno-restrict>)
+  endif()
   # GCC 12 with -fsanitize and -O1 reports -Wmaybe-uninitialized inside
   # libstdc++'s own <regex> and <functional> (GCC's manual warns that sanitizers
   # cause false positives in flow-based warnings); the RelWithDebInfo builds keep it.

@@ -50,10 +50,8 @@ endif()
 # The Vulkan renderer: its own library, handloco_vulkan (render/vulkan/CMakeLists.txt).
 add_subdirectory(vulkan)
 
-# The loading benchmark lives in bench/cloud but needs these targets.
-if(NOT WIN32)  # it measures against PCL and forks a child per run
-  add_subdirectory(${PROJECT_SOURCE_DIR}/bench/cloud ${PROJECT_BINARY_DIR}/bench/cloud)
-endif()
+# The loading benchmark lives in bench/cloud but needs these targets (PCL's only where it exists).
+add_subdirectory(${PROJECT_SOURCE_DIR}/bench/cloud ${PROJECT_BINARY_DIR}/bench/cloud)
 # The Vulkan rendering benchmark (bench/render), with the other benchmarks only.
 if(HANDLOCO_BUILD_BENCH)
   add_subdirectory(${PROJECT_SOURCE_DIR}/bench/render ${PROJECT_BINARY_DIR}/bench/render)

@@ -1,19 +1,18 @@
 // Point-cloud loading benchmark: a binary PLY in RTAB-Map's layout (float xyz,
 // uchar rgb, float normal xyz + curvature: 31 B/point) loaded by the project's
 // loader, against a plain read() of the same file into one buffer, in the same
-// run. Each measurement runs in a fresh child process so its peak RSS
-// (getrusage) is its own. Targets (issue 5): load <= 3x the plain read; peak
-// memory <= 1.5x the loaded cloud's arrays.
+// run. Each measurement runs in a fresh child process so its peak RSS is its
+// own. Targets (issue 5): load <= 3x the plain read; peak memory <= 1.5x the
+// loaded cloud's arrays. The same on Linux and Windows: what differs (CPU time,
+// peak memory, the plain read, the child) is behind bench_platform.hpp.
 //
 //   bench_cloud_load [--points N] [--file PATH] [--repeat R] [--pcl]
+//
+// --pcl (PCL's reader, one run) only where the build has PCL (not on Windows).
 //
 // The file is generated once (kept, reused when its size matches). The page
 // cache is warm for every run: this measures the loader's own cost against
 // the cheapest way to get the bytes, not the disk.
-
-#include <fcntl.h>
-#include <sys/resource.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -27,11 +26,16 @@
 #include <string>
 #include <vector>
 
+#include "bench_platform.hpp"
 #include "handloco/render/cloud_loader.hpp"
 #include "median.hpp"
+#ifdef HANDLOCO_HAS_PCL
 #include "handloco/render/pcl_reference.hpp"
+#endif
 
+using handloco::bench::cpu_seconds;
 using handloco::bench::median;
+using handloco::bench::peak_rss_kb;
 
 namespace {
 
@@ -82,21 +86,6 @@ void generate(const fs::path& path, std::uint64_t points) {
   }
 }
 
-long max_rss_kb() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss;
-}
-
-// User + system CPU seconds of this process so far: on a busy machine wall
-// time depends on the neighbours, CPU time much less.
-double cpu_seconds() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_usec) * 1e-6; };
-  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
-}
-
 // One measurement inside the child; prints "seconds cpu_seconds rss_kb points payload_bytes".
 int child(const std::string& mode, const fs::path& path) {
   double seconds = 0.0;
@@ -105,31 +94,29 @@ int child(const std::string& mode, const fs::path& path) {
   if (mode == "idle") {
   } else if (mode == "plain") {
     const auto start = Clock::now();
-    const int fd = ::open(path.c_str(), O_RDONLY);
     const auto size = static_cast<std::size_t>(fs::file_size(path));
-    std::unique_ptr<char[]> buffer(new char[size]);
-    std::size_t done = 0;
-    while (done < size) {
-      const ssize_t n = ::read(fd, buffer.get() + done, size - done);
-      if (n <= 0) return 1;
-      done += static_cast<std::size_t>(n);
-    }
-    ::close(fd);
+    std::unique_ptr<char[]> buffer(new char[size]);  // not zeroed: the read faults its pages in, as the loader's do
+    if (!handloco::bench::read_file(path, buffer.get(), size)) return 1;
     seconds = std::chrono::duration<double>(Clock::now() - start).count();
     volatile char sink = buffer[size / 2];
     (void)sink;
     payload = size;
   } else if (mode == "fast" || mode == "pcl") {
     const auto start = Clock::now();
+#ifdef HANDLOCO_HAS_PCL
     const handloco::render::PointCloud cloud =
         mode == "fast" ? handloco::render::load_point_cloud(path) : handloco::render::load_point_cloud_with_pcl(path);
+#else
+    if (mode == "pcl") return 2;
+    const handloco::render::PointCloud cloud = handloco::render::load_point_cloud(path);
+#endif
     seconds = std::chrono::duration<double>(Clock::now() - start).count();
     points = cloud.size();
     payload = cloud.payload_bytes();
   } else {
     return 2;
   }
-  std::printf("%.6f %.6f %ld %zu %zu\n", seconds, cpu_seconds() - cpu_start, max_rss_kb(), points, payload);
+  std::printf("%.6f %.6f %ld %zu %zu\n", seconds, cpu_seconds() - cpu_start, peak_rss_kb(), points, payload);
   return 0;
 }
 
@@ -141,15 +128,10 @@ struct Sample {
 };
 
 Sample run_child(const std::string& mode, const fs::path& path) {
-  const std::string command = "'" + fs::read_symlink("/proc/self/exe").string() + "' --child " + mode + " '" + path.string() + "'";
-  FILE* pipe = ::popen(command.c_str(), "r");
+  const std::string output = handloco::bench::run_self_as_child(mode, path);
   Sample s;
-  if (pipe == nullptr || std::fscanf(pipe, "%lf %lf %ld %zu %zu", &s.seconds, &s.cpu, &s.rss_kb, &s.points, &s.payload) != 5) {
-    std::cerr << "bench_cloud_load: child '" << mode << "' failed\n";
-    std::exit(1);
-  }
-  if (::pclose(pipe) != 0) {
-    std::cerr << "bench_cloud_load: child '" << mode << "' exited with an error\n";
+  if (std::sscanf(output.c_str(), "%lf %lf %ld %zu %zu", &s.seconds, &s.cpu, &s.rss_kb, &s.points, &s.payload) != 5) {
+    std::cerr << "bench_cloud_load: child '" << mode << "' printed no measurement: " << output << '\n';
     std::exit(1);
   }
   return s;
@@ -173,6 +155,10 @@ int main(int argc, char** argv) {
     } else if (args[i] == "--repeat" && i + 1 < args.size()) {
       repeat = std::max(1, std::stoi(args[++i]));
     } else if (args[i] == "--pcl") {
+#ifndef HANDLOCO_HAS_PCL
+      std::cerr << "bench_cloud_load: --pcl: this build has no PCL\n";
+      return 2;
+#endif
       with_pcl = true;
     } else {
       std::cerr << "usage: bench_cloud_load [--points N] [--file PATH] [--repeat R] [--pcl]\n";
@@ -200,7 +186,7 @@ int main(int argc, char** argv) {
   const double plain_median = median(plain_s), fast_median = median(fast_s);
   const double plain_cpu_median = median(plain_cpu), fast_cpu_median = median(fast_cpu);
   const double mb = static_cast<double>(expected_size) / 1e6;
-  std::printf("file: %s, %llu points, %.1f MB (warm page cache), %d runs each, medians\n", file.c_str(),
+  std::printf("file: %s, %llu points, %.1f MB (warm page cache), %d runs each, medians\n", file.string().c_str(),
               static_cast<unsigned long long>(points), mb, repeat);
   std::printf("%-22s %9s %9s %9s %11s\n", "", "wall s", "MB/s", "CPU s", "peak RSS MB");
   auto row = [mb](const char* name, double wall, double cpu, long rss_kb) {

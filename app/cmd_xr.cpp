@@ -99,7 +99,7 @@ void add_xr_command(CLI::App& app, Action& action) {
         std::cout << " ms), median after the last swap " << result.median_after_swap_ms << " ms, worst while a map "
                   << "loaded " << result.worst_loading_frame_ms << " ms\n";
       }
-      if (result.interrupted) std::cout << "xr: ended by SIGINT/SIGTERM; every frame up to it is kept\n";
+      if (result.interrupted) std::cout << "xr: interrupted (Ctrl-C, SIGTERM); every frame up to it is kept\n";
       if (result.session_lost) {
         std::cerr << "handloco xr: the session was lost before it ended; outputs hold the frames up to the loss\n";
         return kExitBadInput;

@@ -14,6 +14,27 @@ target_link_libraries(compare_images PRIVATE handloco_test_support shell32)  # C
 target_include_directories(compare_images PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/app)
 handloco_warnings(compare_images)
 
+# Windows: the loader finds the runtime and the layer in the registry, where Windows' own runtime
+# installers put them (RegisterInWine.cmake says why); a fixture registers them in the build's
+# Wine prefix once per ctest run.
+add_test(NAME xr.windows_register_replay_runtime COMMAND ${CMAKE_COMMAND}
+  "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DPREFIX=${PROJECT_BINARY_DIR}/wineprefix
+  -DRUNTIME_JSON=${PROJECT_BINARY_DIR}/xr/replay_runtime/handloco_replay_runtime.json
+  -DLAYER_JSON=${HANDLOCO_WINDOWS_XR_LAYER_DIR}/XrApiLayer_core_validation.json
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/RegisterInWine.cmake)
+set_tests_properties(xr.windows_register_replay_runtime PROPERTIES FIXTURES_SETUP xr_windows_registry TIMEOUT 120
+  LABELS xr)
+
+# Ctrl-C in the console (xr/src/stop_signals_win32.cpp): the live session ends and its outputs
+# are committed. It runs on a pseudo-terminal, not through wine-run (ctrl-c-under-wine says why).
+handloco_test_output(ctrl_c_dir xr.windows_ctrl_c_ends_the_session_and_commits)
+add_test(NAME xr.windows_ctrl_c_ends_the_session_and_commits
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ctrl-c-under-wine ${PROJECT_BINARY_DIR}/wineprefix $<TARGET_FILE:handloco>
+          ${PROJECT_SOURCE_DIR}/assets/models/gesture-pose.json ${PROJECT_SOURCE_DIR}/assets/captures/demo.capture.csv
+          ${ctrl_c_dir})
+set_tests_properties(xr.windows_ctrl_c_ends_the_session_and_commits PROPERTIES TIMEOUT 180 LABELS xr
+  FIXTURES_REQUIRED xr_windows_registry)
+
 if(NOT HANDLOCO_NATIVE_HANDLOCO)
   return()
 endif()
@@ -31,18 +52,9 @@ set(model ${PROJECT_SOURCE_DIR}/assets/models/gesture-pose.json)
 set(scene ${PROJECT_SOURCE_DIR}/assets/scenes/warehouse.ply)
 # The same replay on both sides: the demo at its own rate (45 Hz), every frame a recorded row.
 set(replay_env HANDLOCO_REPLAY_CAPTURE=${demo} HANDLOCO_REPLAY_RATE=45 XR_ENABLE_API_LAYERS=XR_APILAYER_LUNARG_core_validation)
-set(native_env ${replay_env} XR_RUNTIME_JSON=${HANDLOCO_NATIVE_REPLAY_RUNTIME_JSON} XR_API_LAYER_PATH=${native_layer_dir})
-# Windows: the loader finds the runtime and the layer in the registry, where Windows' own runtime
-# installers put them (RegisterInWine.cmake says why); a fixture registers them in the build's
-# Wine prefix once per ctest run.
+# Windows: the registry says where the runtime and the layer are (the fixture above).
 set(windows_env ${replay_env})
-add_test(NAME xr.windows_register_replay_runtime COMMAND ${CMAKE_COMMAND}
-  "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DPREFIX=${PROJECT_BINARY_DIR}/wineprefix
-  -DRUNTIME_JSON=${PROJECT_BINARY_DIR}/xr/replay_runtime/handloco_replay_runtime.json
-  -DLAYER_JSON=${HANDLOCO_WINDOWS_XR_LAYER_DIR}/XrApiLayer_core_validation.json
-  -P ${CMAKE_CURRENT_SOURCE_DIR}/RegisterInWine.cmake)
-set_tests_properties(xr.windows_register_replay_runtime PROPERTIES FIXTURES_SETUP xr_windows_registry TIMEOUT 120
-  LABELS xr)
+set(native_env ${replay_env} XR_RUNTIME_JSON=${HANDLOCO_NATIVE_REPLAY_RUNTIME_JSON} XR_API_LAYER_PATH=${native_layer_dir})
 set(headless_args xr --headless --model ${model} --out <run>)
 
 function(xr_windows_case name)
@@ -81,3 +93,4 @@ xr_windows_case(graphics_matches_native_and_golden
   EXPECT "xr: 1350 frames drawn on llvmpipe"
   GOLDEN ${PROJECT_SOURCE_DIR}/tests/xr/golden/xr_demo_frame_000600.png
   FRAME bilder-é手/frame_000600.png OTHER_FRAME bilder-é手/frame_000000.png)
+

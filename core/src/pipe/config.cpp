@@ -167,6 +167,10 @@ PipelineParams default_config() {
   // Measured with `handloco tune-filter` on the synthesizer's sequences and a
   // model trained on synthetic frames (docs/comfort.md, "Choosing the filter
   // defaults"); to be re-measured with the bundled model and real recordings.
+  // The interlock (interlock.hpp): motion only where the finger states agree
+  // with the MLP; thresholds from the synthesizer (docs/interlock.md).
+  p.interlock.enabled = true;
+
   p.filter.enabled = true;
   p.filter.enter_probability = 0.9;
   p.filter.exit_probability = 0.4;
@@ -200,6 +204,13 @@ nlohmann::ordered_json config_to_json(const PipelineParams& p) {
   j["handover_ms"] = p.handover_ms;
   j["timing"] = ordered{{"max_frame_gap_ms", p.timing.max_frame_gap_ms}};
   j["quality"] = ordered{{"untracked_wrist_is_low_confidence", p.untracked_wrist_is_low_confidence}};
+
+  ordered interlock;
+  interlock["enabled"] = p.interlock.enabled;
+  interlock["fist_min_flexion_deg"] = p.interlock.fist_min_flexion_deg;
+  interlock["pointing_index_max_flexion_deg"] = p.interlock.pointing_index_max_flexion_deg;
+  interlock["pointing_others_min_flexion_deg"] = p.interlock.pointing_others_min_flexion_deg;
+  j["interlock"] = interlock;
 
   ordered filter;
   filter["enabled"] = p.filter.enabled;
@@ -286,7 +297,7 @@ PipelineParams parse_config(const json& doc, const std::string& source_name, std
   const Reader r(source_name, text);
   PipelineParams p = default_config();
   r.object(doc, {},
-           {"format", "hand", "handover_ms", "timing", "quality", "gesture_filter", "smoothing", "locomotion",
+           {"format", "hand", "handover_ms", "timing", "quality", "interlock", "gesture_filter", "smoothing", "locomotion",
             "comfort"});
   if (const json* f = Reader::find(doc, "format")) {
     if (!f->is_string() || f->get<std::string>() != kConfigFormat) {
@@ -303,6 +314,15 @@ PipelineParams parse_config(const json& doc, const std::string& source_name, std
   if (const json* q = Reader::find(doc, "quality")) {
     r.object(*q, {"quality"}, {"untracked_wrist_is_low_confidence"});
     r.boolean(*q, {"quality"}, "untracked_wrist_is_low_confidence", p.untracked_wrist_is_low_confidence);
+  }
+  if (const json* i = Reader::find(doc, "interlock")) {
+    const std::vector<std::string> at{"interlock"};
+    r.object(*i, at, {"enabled", "fist_min_flexion_deg", "pointing_index_max_flexion_deg",
+                      "pointing_others_min_flexion_deg"});
+    r.boolean(*i, at, "enabled", p.interlock.enabled);
+    r.number(*i, at, "fist_min_flexion_deg", p.interlock.fist_min_flexion_deg, 0.0, 360.0);
+    r.number(*i, at, "pointing_index_max_flexion_deg", p.interlock.pointing_index_max_flexion_deg, 0.0, 360.0);
+    r.number(*i, at, "pointing_others_min_flexion_deg", p.interlock.pointing_others_min_flexion_deg, 0.0, 360.0);
   }
   if (const json* g = Reader::find(doc, "gesture_filter")) {
     const std::vector<std::string> at{"gesture_filter"};

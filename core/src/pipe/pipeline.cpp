@@ -64,6 +64,7 @@ std::optional<HandChoice> hand_choice_from_name(std::string_view name) {
 
 void validate(const PipelineParams& params) {
   validate(params.locomotion);
+  params.interlock.validate();
   validate(params.filter);
   validate(params.comfort);
   validate(params.collision);
@@ -160,11 +161,30 @@ void Pipeline::classify(const HandInput& input, Hand hand, std::int64_t t_ns) {
     out.classified = out.features == FeatureStatus::Ok;
     if (out.classified) {
       model_.predict(feature_buffer_.data(), probability_buffer_.data());
-      const auto best = std::max_element(probability_buffer_.begin(), probability_buffer_.end());
-      out.gesture = static_cast<int>(std::distance(probability_buffer_.begin(), best));
-      out.probabilities = {probability_buffer_[static_cast<std::size_t>(classes_.fist)],
-                           probability_buffer_[static_cast<std::size_t>(classes_.pointing)],
-                           probability_buffer_[static_cast<std::size_t>(classes_.unknown)]};
+      const auto of_classes = [this] {
+        return std::array<float, 3>{probability_buffer_[static_cast<std::size_t>(classes_.fist)],
+                                    probability_buffer_[static_cast<std::size_t>(classes_.pointing)],
+                                    probability_buffer_[static_cast<std::size_t>(classes_.unknown)]};
+      };
+      const auto argmax = [this] {
+        const auto best = std::max_element(probability_buffer_.begin(), probability_buffer_.end());
+        return static_cast<int>(std::distance(probability_buffer_.begin(), best));
+      };
+      out.mlp_probabilities = of_classes();
+      const int mlp_gesture = argmax();
+      if (params_.interlock.enabled) {
+        // The interlock guards onsets only: a motion under way is the filter's
+        // to end (its exit hysteresis), or one loose frame in a long fist would
+        // cut it in two (and two short fists are the home gesture).
+        InterlockVerdict verdict = interlock_verdict(frame, params_.interlock);
+        const Mode engaged = channel.filter.last().mode;
+        verdict.fist = verdict.fist || engaged == Mode::Translation;
+        verdict.pointing = verdict.pointing || engaged == Mode::Rotation;
+        apply_interlock(verdict, classes_.fist, classes_.pointing, classes_.unknown, probability_buffer_);
+      }
+      out.probabilities = of_classes();
+      out.gesture = argmax();
+      out.interlocked = out.gesture != mlp_gesture && mode_for_gesture(mlp_gesture, classes_) != Mode::Fixed;
     }
     evidence.features = out.features;
     evidence.low_confidence =
@@ -276,6 +296,7 @@ void Pipeline::drive(Hand hand, const HandFrame* frame, const Pose* head_in, std
   result_.classified = h.classified;
   result_.probabilities = h.probabilities;
   result_.gesture = h.classified ? h.gesture : -1;
+  result_.interlocked = h.interlocked;
   result_.raw_mode = h.classified ? mode_for_gesture(h.gesture, classes_) : Mode::Fixed;
   result_.filter_state = h.decision.state;
   result_.holder = arbitrated ? holder_ : std::optional<Hand>(hand);

@@ -5,7 +5,7 @@
 //   {"format": "handloco-config/1",          // optional; if present, exactly this
 //    "hand": "right",                         // left | right | either
 //    "handover_ms": 1000,
-//    "timing": {...}, "quality": {...}, "gesture_filter": {...},
+//    "timing": {...}, "quality": {...}, "interlock": {...}, "gesture_filter": {...},
 //    "smoothing": {...}, "locomotion": {...}, "comfort": {...}}
 //
 // Every key is optional: a missing key keeps its default (default_config(),

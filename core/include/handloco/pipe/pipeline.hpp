@@ -1,6 +1,6 @@
 #pragma once
 // The per-frame pipe for one operator:
-//   HandFrame → features → classifier (MLP) → gesture filter → mode
+//   HandFrame → features → classifier (MLP) → interlock → gesture filter → mode
 //   wrist → One Euro smoothing → locomotion (gain, axes, pivot) → comfort
 //         → collision and tether (only with a map) → view.
 // Beside the pipe, two aids read the same filtered mode: the home gesture
@@ -43,6 +43,7 @@
 #include "handloco/pipe/gesture_filter.hpp"
 #include "handloco/pipe/home.hpp"
 #include "handloco/hand/hand_frame.hpp"
+#include "handloco/pipe/interlock.hpp"
 #include "handloco/pipe/locomotion.hpp"
 #include "handloco/pipe/model_file.hpp"
 #include "handloco/pipe/one_euro.hpp"
@@ -96,6 +97,7 @@ struct TimingParams {
 
 struct PipelineParams {
   LocomotionParams locomotion{};
+  InterlockParams interlock{};      // disabled: the MLP alone decides
   GestureFilterParams filter{};     // disabled: the argmax rule
   PoseSmoothingParams smoothing{};  // disabled: the raw wrist
   ComfortParams comfort{};          // disabled: no caps, no vignette
@@ -118,8 +120,11 @@ struct HandStep {
   bool present = false;                  // a frame of this hand came in
   FeatureStatus features = FeatureStatus::HandInactive;
   bool classified = false;               // false: features not Ok; probabilities unset
-  std::array<float, 3> probabilities{};  // p_fist, p_pointing, p_unknown
-  int gesture = -1;                      // argmax class index into the model's classes
+  // p_fist, p_pointing, p_unknown after the interlock: what the filter saw.
+  std::array<float, 3> probabilities{};
+  std::array<float, 3> mlp_probabilities{};  // the same, as the MLP gave them
+  int gesture = -1;                      // argmax class index into the model's classes, after the interlock
+  bool interlocked = false;              // the interlock turned the MLP's argmax motion into unknown
   GestureDecision decision{};            // its gesture filter's output
 };
 
@@ -129,8 +134,9 @@ struct StepResult {
   Hand hand = Hand::Right;
   FeatureStatus features = FeatureStatus::HandInactive;
   bool classified = false;                 // false: features not Ok; probabilities unset
-  std::array<float, 3> probabilities{};    // p_fist, p_pointing, p_unknown
-  int gesture = -1;                        // argmax class index into the model's classes
+  std::array<float, 3> probabilities{};    // p_fist, p_pointing, p_unknown, after the interlock
+  int gesture = -1;                        // argmax class index into the model's classes, after the interlock
+  bool interlocked = false;                // the interlock turned the MLP's argmax motion into unknown
   Mode raw_mode = Mode::Fixed;             // the argmax rule on this frame (what --no-filter applies)
   FilterState filter_state = FilterState::Idle;
   Mode mode = Mode::Fixed;                 // the mode locomotion applied

@@ -1,0 +1,69 @@
+#pragma once
+// The interlock: a second, interpretable opinion between the classifier and
+// the gesture filter. A motion may start only when the MLP and a finger-state
+// check read from the joints' positions agree:
+//
+//   fist     : every long finger curled: its flexion >= fist_min_flexion_deg
+//              (the thumb is ignored: over, beside or tucked in are all fists)
+//   pointing : the index extended (flexion <= pointing_index_max_flexion_deg)
+//              and middle, ring and little not extended (each >=
+//              pointing_others_min_flexion_deg; low enough that fingers resting
+//              on the thumb, ASL's D, still count)
+//
+// A finger's flexion is the sum of the angles between successive segments of
+// wrist → proximal → intermediate → distal → tip, degrees: 0 for a straight
+// finger in line with the palm, about 220 for the real Quest fist. The wrist,
+// not the metacarpal joint, starts the chain because MediaPipe and WebXR
+// captures without metacarpals must be checked the same way. Positions only,
+// no orientations: the check does not share the pose model's inputs' failure
+// modes, and every source has them.
+//
+// What the check vetoes, the pipe treats as unknown: the vetoed class's
+// probability moves to unknown before the gesture filter sees it (the MLP's
+// own figures stay in HandStep::mlp_probabilities). It guards the start of a
+// motion only: while the filter holds a mode, that mode's class is not vetoed,
+// so a loose frame inside a long fist does not end it (the filter's exit
+// hysteresis does that), and cannot split one fist into the two short ones
+// of the home gesture. `handloco eval` counts per frame, every frame as an
+// onset. Thresholds and what the
+// interlock costs and saves on every real set: docs/interlock.md.
+
+#include <array>
+#include <optional>
+#include <span>
+
+#include "handloco/hand/hand_frame.hpp"
+
+namespace handloco {
+
+struct InterlockParams {
+  bool enabled = false;  // PipelineParams{} is the bare pipe; default_config() turns it on
+  double fist_min_flexion_deg = 150.0;
+  double pointing_index_max_flexion_deg = 115.0;
+  double pointing_others_min_flexion_deg = 115.0;
+
+  // Throws std::invalid_argument unless every threshold is within [0, 360].
+  void validate() const;
+};
+
+// Flexion of index, middle, ring and little (degrees), or nullopt when a
+// joint the chain needs has no valid position or two joints coincide.
+std::optional<std::array<float, 4>> long_finger_flexion(const HandFrame& frame);
+
+// Which motions the finger states allow.
+struct InterlockVerdict {
+  bool fist = true;
+  bool pointing = true;
+};
+
+InterlockVerdict interlock_verdict(const std::array<float, 4>& flexion, const InterlockParams& params);
+// For a frame: a frame whose flexion cannot be read allows no motion.
+InterlockVerdict interlock_verdict(const HandFrame& frame, const InterlockParams& params);
+
+// Moves the probability of each class the verdict vetoes onto `unknown`, in
+// place (indices into the model's outputs). The sum is unchanged (but for
+// rounding: unknown never exceeds 1).
+void apply_interlock(const InterlockVerdict& verdict, int fist, int pointing, int unknown,
+                     std::span<float> probabilities);
+
+}  // namespace handloco

@@ -1,0 +1,93 @@
+// The interlock (interlock.hpp): finger flexion from positions, the verdict,
+// and the veto applied to the classifier's probabilities.
+
+#include "handloco/pipe/interlock.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace handloco {
+
+namespace {
+
+constexpr double kDegreesPerRadian = 57.29577951308232;
+
+constexpr std::array<std::array<Joint, 4>, 4> kChains = {{
+    {Joint::IndexProximal, Joint::IndexIntermediate, Joint::IndexDistal, Joint::IndexTip},
+    {Joint::MiddleProximal, Joint::MiddleIntermediate, Joint::MiddleDistal, Joint::MiddleTip},
+    {Joint::RingProximal, Joint::RingIntermediate, Joint::RingDistal, Joint::RingTip},
+    {Joint::LittleProximal, Joint::LittleIntermediate, Joint::LittleDistal, Joint::LittleTip},
+}};
+
+void check_threshold(double value, const char* name) {
+  if (!std::isfinite(value) || value < 0.0 || value > 360.0) {
+    throw std::invalid_argument(std::string("interlock.") + name + " must be within 0 and 360 degrees, got " +
+                                std::to_string(value));
+  }
+}
+
+}  // namespace
+
+void InterlockParams::validate() const {
+  check_threshold(fist_min_flexion_deg, "fist_min_flexion_deg");
+  check_threshold(pointing_index_max_flexion_deg, "pointing_index_max_flexion_deg");
+  check_threshold(pointing_others_min_flexion_deg, "pointing_others_min_flexion_deg");
+}
+
+std::optional<std::array<float, 4>> long_finger_flexion(const HandFrame& frame) {
+  const JointPose& wrist = frame[Joint::Wrist];
+  if (!wrist.position_valid()) return std::nullopt;
+  std::array<float, 4> flexion{};
+  for (std::size_t finger = 0; finger < kChains.size(); ++finger) {
+    Eigen::Vector3d previous = Eigen::Vector3d::Zero();
+    Eigen::Vector3d from = wrist.position.cast<double>();
+    double total = 0.0;
+    for (std::size_t k = 0; k < kChains[finger].size(); ++k) {
+      const JointPose& joint = frame[kChains[finger][k]];
+      if (!joint.position_valid()) return std::nullopt;
+      const Eigen::Vector3d to = joint.position.cast<double>();
+      const Eigen::Vector3d segment = to - from;
+      const double length = segment.norm();
+      if (!(length > 1e-6)) return std::nullopt;  // coincident joints (or NaN): no direction
+      const Eigen::Vector3d direction = segment / length;
+      // atan2 of |cross| and dot: accurate for nearly straight segments, where acos is not.
+      if (k > 0) total += std::atan2(previous.cross(direction).norm(), previous.dot(direction));
+      previous = direction;
+      from = to;
+    }
+    flexion[finger] = static_cast<float>(total * kDegreesPerRadian);
+  }
+  return flexion;
+}
+
+InterlockVerdict interlock_verdict(const std::array<float, 4>& flexion, const InterlockParams& params) {
+  InterlockVerdict verdict;
+  for (float f : flexion) verdict.fist = verdict.fist && f >= params.fist_min_flexion_deg;
+  verdict.pointing = flexion[0] <= params.pointing_index_max_flexion_deg;
+  for (std::size_t i = 1; i < flexion.size(); ++i) {
+    verdict.pointing = verdict.pointing && flexion[i] >= params.pointing_others_min_flexion_deg;
+  }
+  return verdict;
+}
+
+InterlockVerdict interlock_verdict(const HandFrame& frame, const InterlockParams& params) {
+  const std::optional<std::array<float, 4>> flexion = long_finger_flexion(frame);
+  if (!flexion) return InterlockVerdict{false, false};
+  return interlock_verdict(*flexion, params);
+}
+
+void apply_interlock(const InterlockVerdict& verdict, int fist, int pointing, int unknown,
+                     std::span<float> probabilities) {
+  const auto veto = [&](int motion) {
+    float& still = probabilities[static_cast<std::size_t>(unknown)];
+    // Clamped: two float shares of 1 can add up to a rounding error above it.
+    still = std::min(1.0f, still + probabilities[static_cast<std::size_t>(motion)]);
+    probabilities[static_cast<std::size_t>(motion)] = 0.0f;
+  };
+  if (!verdict.fist) veto(fist);
+  if (!verdict.pointing) veto(pointing);
+}
+
+}  // namespace handloco

@@ -1,0 +1,179 @@
+// The interlock (pipe/interlock.hpp): finger flexion from positions, its
+// verdict on the synthesizer's families, the veto on the probabilities, and the
+// pipe that applies it before the gesture filter.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+
+#include "handloco/pipe/config.hpp"
+#include "handloco/pipe/interlock.hpp"
+#include "handloco/pipe/pipeline.hpp"
+#include "handloco/synth/gestures.hpp"
+#include "handloco/synth/kinematics.hpp"
+#include "handloco/synth/random.hpp"
+#include "handloco/synth/reference_hand.hpp"
+#include "handloco/synth/skeleton.hpp"
+
+namespace handloco {
+namespace {
+
+using synth::Family;
+
+HandFrame hand_of(const synth::HandPose& pose, Hand hand = Hand::Right) {
+  const Pose somewhere{Eigen::Vector3d(0.2, 1.1, -0.3),
+                       Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()))};
+  return synth::place_hand(synth::pose_right_hand(synth::reference_skeleton(), pose), somewhere, hand, 0);
+}
+
+TEST(Interlock, AStraightFingerHasNoFlexionAndAFoldedOneAddsItsAngles) {
+  HandFrame frame;
+  frame.active = true;
+  const auto put = [&](Joint j, Eigen::Vector3f p) {
+    frame[j].position = p;
+    frame[j].flags = location_flags::kPositionValid;
+  };
+  put(Joint::Wrist, {0, 0, 0});
+  // Index straight along -z; the others bent 90 degrees at each of PIP and DIP.
+  put(Joint::IndexProximal, {0, 0, -0.08f});
+  put(Joint::IndexIntermediate, {0, 0, -0.12f});
+  put(Joint::IndexDistal, {0, 0, -0.145f});
+  put(Joint::IndexTip, {0, 0, -0.165f});
+  for (Joint base : {Joint::MiddleProximal, Joint::RingProximal, Joint::LittleProximal}) {
+    const auto j = [&](int k) { return static_cast<Joint>(index_of(base) + static_cast<std::size_t>(k)); };
+    put(j(0), {0.02f, 0, -0.08f});
+    put(j(1), {0.02f, 0, -0.12f});  // along -z
+    put(j(2), {0.02f, -0.03f, -0.12f});  // down: 90 degrees
+    put(j(3), {0.02f, -0.03f, -0.10f});  // back: another 90
+  }
+  const auto flexion = long_finger_flexion(frame);
+  ASSERT_TRUE(flexion);
+  EXPECT_NEAR((*flexion)[0], 0.0f, 1e-3f);
+  // Off the wrist's line by 2 cm over 8 cm at the knuckle, then 90 + 90 degrees.
+  const float knuckle = static_cast<float>(std::atan2(0.02, 0.08) * 180.0 / 3.141592653589793);
+  for (int f = 1; f < 4; ++f) EXPECT_NEAR((*flexion)[static_cast<std::size_t>(f)], knuckle + 180.0f, 1e-3f);
+  const InterlockVerdict v = interlock_verdict(*flexion, InterlockParams{});
+  EXPECT_FALSE(v.fist);  // the index is straight
+  EXPECT_TRUE(v.pointing);
+
+  frame[Joint::LittleDistal].flags = 0;
+  EXPECT_FALSE(long_finger_flexion(frame));
+  const InterlockVerdict unreadable = interlock_verdict(frame, InterlockParams{});
+  EXPECT_FALSE(unreadable.fist);
+  EXPECT_FALSE(unreadable.pointing);
+  frame[Joint::LittleDistal].flags = location_flags::kPositionValid;
+  frame[Joint::LittleDistal].position = frame[Joint::LittleIntermediate].position;  // coincident joints
+  EXPECT_FALSE(long_finger_flexion(frame));
+}
+
+// The thresholds come from the synthesizer: every fist and pointing hand it
+// labels passes (docs/interlock.md), the other families' motion is vetoed
+// where their fingers say so, and either hand is checked the same way.
+TEST(Interlock, EverySyntheticFistAndPointingHandPassesAndOpenFingersAreVetoed) {
+  const InterlockParams params;
+  synth::Rng rng(5);
+  int fists = 0, pointing = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const Family family = i % 2 == 0 ? Family::Fist : Family::Pointing;
+    const synth::HandPose pose = synth::sample_pose(family, rng);
+    if (synth::family_label(family, pose) == synth::kExcludedLabel) continue;
+    const Hand hand = i % 4 < 2 ? Hand::Right : Hand::Left;
+    const InterlockVerdict v = interlock_verdict(hand_of(pose, hand), params);
+    if (family == Family::Fist) {
+      ++fists;
+      EXPECT_TRUE(v.fist) << "fist draw " << i;
+      EXPECT_FALSE(v.pointing) << "fist draw " << i;
+    } else {
+      ++pointing;
+      EXPECT_TRUE(v.pointing) << "pointing draw " << i;
+      EXPECT_FALSE(v.fist) << "pointing draw " << i;
+    }
+  }
+  EXPECT_GT(fists, 1500);
+  EXPECT_GT(pointing, 1500);
+  // Neither motion for hands with more than the index straight.
+  for (Family family : {Family::Open, Family::Flat, Family::V, Family::Three, Family::Four, Family::IndexPlus}) {
+    const InterlockVerdict v = interlock_verdict(hand_of(synth::canonical_pose(family)), params);
+    EXPECT_FALSE(v.fist) << synth::family_info(family).name;
+    EXPECT_FALSE(v.pointing) << synth::family_info(family).name;
+  }
+  // A fist with the little finger out is no fist (the ASL letter I, or J).
+  EXPECT_FALSE(interlock_verdict(hand_of(synth::canonical_pose(Family::LittleOut)), params).fist);
+}
+
+TEST(Interlock, AVetoMovesTheMotionsProbabilityOntoUnknown) {
+  std::array<float, 3> p{0.7f, 0.2f, 0.1f};
+  apply_interlock({false, true}, 0, 1, 2, p);
+  EXPECT_FLOAT_EQ(p[0], 0.0f);
+  EXPECT_FLOAT_EQ(p[1], 0.2f);
+  EXPECT_FLOAT_EQ(p[2], 0.8f);
+  std::array<float, 3> q{0.3f, 0.7f, 0.0f};
+  apply_interlock({false, false}, 0, 1, 2, q);
+  EXPECT_FLOAT_EQ(q[2], 1.0f);
+  std::array<float, 3> r{0.3f, 0.7f, 0.0f};
+  apply_interlock({true, true}, 0, 1, 2, r);
+  EXPECT_EQ(r, (std::array<float, 3>{0.3f, 0.7f, 0.0f}));
+  // Rounding never lifts unknown above 1 (calibration rejects confidences above 1).
+  std::array<float, 3> s{0.99999994f, 0.0f, 0.00000012f};
+  apply_interlock({false, true}, 0, 1, 2, s);
+  EXPECT_LE(s[2], 1.0f);
+}
+
+TEST(Interlock, ThresholdsOutsideACircleAreRefused) {
+  InterlockParams p;
+  p.fist_min_flexion_deg = -1.0;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p = {};
+  p.pointing_others_min_flexion_deg = std::nan("");
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  PipelineParams bad;
+  bad.interlock.pointing_index_max_flexion_deg = 400.0;
+  EXPECT_THROW(validate(bad), std::invalid_argument);
+}
+
+// A model that always answers fist with certainty: what reaches the filter is the interlock's call.
+GestureModel always_fist() {
+  DenseLayer layer;
+  layer.weights = Eigen::MatrixXf::Zero(3, 168);
+  layer.bias = Eigen::Vector3f(20.0f, 0.0f, 0.0f);
+  layer.activation = Activation::Softmax;
+  return GestureModel("paper168", Eigen::VectorXf::Zero(168), Eigen::VectorXf::Ones(168), {"fist", "pointing", "unknown"},
+                      Mlp({layer}));
+}
+
+TEST(Interlock, InThePipeAnOpenHandTheMlpCallsAFistStaysStill) {
+  PipelineParams params = default_config();
+  params.hand = Hand::Right;
+  Pipeline pipe(always_fist(), "always-fist", params);
+  HandFrame open = hand_of(synth::canonical_pose(Family::Open));
+  HandFrame fist = hand_of(synth::canonical_pose(Family::Fist));
+  for (int i = 0; i < 30; ++i) {
+    open.t_ns = i * 11'000'000LL;
+    const StepResult& r = pipe.step(open);
+    EXPECT_TRUE(r.interlocked);
+    EXPECT_EQ(r.mode, Mode::Fixed);
+    EXPECT_EQ(pipe.model().classes[static_cast<std::size_t>(r.gesture)], "unknown");
+    EXPECT_GT(r.hands[static_cast<std::size_t>(Hand::Right)].mlp_probabilities[0], 0.99f);
+    EXPECT_FLOAT_EQ(r.probabilities[0], 0.0f);
+  }
+  Mode mode = Mode::Fixed;
+  for (int i = 30; i < 60; ++i) {
+    fist.t_ns = i * 11'000'000LL;
+    const StepResult& r = pipe.step(fist);
+    EXPECT_FALSE(r.interlocked);
+    mode = r.mode;
+  }
+  EXPECT_EQ(mode, Mode::Translation);  // the same model, a hand the fingers agree is a fist
+
+  params.interlock.enabled = false;
+  Pipeline bare(always_fist(), "always-fist", params);
+  for (int i = 0; i < 30; ++i) {
+    open.t_ns = i * 11'000'000LL;
+    mode = bare.step(open).mode;
+  }
+  EXPECT_EQ(mode, Mode::Translation);  // without the interlock the MLP alone decides
+}
+
+}  // namespace
+}  // namespace handloco

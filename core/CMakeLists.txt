@@ -11,6 +11,7 @@ add_library(handloco_core
   src/pipe/mlp.cpp
   src/pipe/cpu_kernels.cpp
   src/pipe/cpu_kernels_avx2.cpp
+  src/pipe/interlock.cpp
   src/pipe/gesture_filter.cpp
   src/pipe/one_euro.cpp
   src/pipe/locomotion.cpp
@@ -32,6 +33,7 @@ add_library(handloco_core
   src/learn/calibration.cpp
   src/learn/reliability_diagram.cpp
   src/learn/evaluation.cpp
+  src/learn/ood_gate.cpp
   src/learn/label_schedule.cpp
   # io/: capture CSV v1, InputError, reading JSON files, atomic outputs, UTF-8 paths and environment, PNG images and plots (stb, private)
   src/io/capture_reader.cpp

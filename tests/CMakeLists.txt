@@ -26,7 +26,7 @@ set(core_tests
   capture utf8_path environment layouts label_schedule model_file import_common import_mediapipe import_handywork  # hand, io, import
   locomotion pipeline replay_hook gesture_filter one_euro comfort collision home config cpu_kernels  # pipe
   locomotion_properties plot trajectory_plot gesture_metrics metrics trainer                   # replay, learn
-  operating_point calibration real_data_targets                                                # learn: eval's figures
+  operating_point calibration real_data_targets safeguards interlock                            # learn: eval's figures
   replay_metrics                                                                               # replay: summary.json
   synth_calibration synth_kinematics synth_gestures synth_sequence synth_features synth_realism  # synth
   derived_orientations)                                                                        # synth: positions -> orientations

@@ -163,6 +163,36 @@ cli_case(eval_operating_point EXIT 0
   ARGS eval --model ${fixtures}/model.json --data ${fixtures}/heldout.capture.csv --json)
 cli_case(eval_enter_probability EXIT 0 STDOUT "\"operating_point\":\\{\"enter_probability\":0\\.5,"
   ARGS eval --model ${fixtures}/model.json --data ${fixtures}/heldout.capture.csv --json --enter-probability 0.5)
+# The safeguard: the default config's interlock unless told; the MLP's own figures under "mlp".
+cli_case(eval_safeguard_json EXIT 0
+  STDOUT "\"mlp\":\\{\"accuracy\":[0-9.e-]+,\"calibration\":\\{.*\"operating_point\":\\{\"enter_probability\":0\\.9,.*\"safeguard\":\"interlock\",\"safeguard_vetoes\":\\{\"frames\":[0-9]+,\"still_frames\":[0-9]+\\}"
+  ARGS eval --model ${fixtures}/model.json --data ${fixtures}/heldout.capture.csv --json)
+cli_case(eval_safeguard_text EXIT 0
+  STDOUT "safeguard: interlock \\(the figures above\\): it turned the MLP's motion into unknown on [0-9]+ frames.*the MLP alone: accuracy [0-9.]+ %. at 0\\.9: false motions [0-9]+ of 30"
+  ARGS eval --model ${fixtures}/model.json --data ${fixtures}/heldout.capture.csv)
+cli_case(eval_safeguard_none EXIT 0 STDOUT "\"safeguard\":\"none\""
+  ARGS eval --model ${fixtures}/model.json --data ${fixtures}/heldout.capture.csv --json --safeguard none)
+file(WRITE ${HANDLOCO_TEST_INPUT_ROOT}/cli_eval/no-interlock.json "{\"interlock\": {\"enabled\": false}}\n")
+file(WRITE ${HANDLOCO_TEST_INPUT_ROOT}/cli_eval/bad-interlock.json "{\n  \"interlock\": {\n    \"fist_min_flexion_deg\": 400\n  }\n}\n")
+cli_case(eval_config_without_interlock EXIT 0 STDOUT "safeguard: none"
+  ARGS eval --model ${fixtures}/model.json --data ${fixtures}/heldout.capture.csv
+    --config ${HANDLOCO_TEST_INPUT_ROOT}/cli_eval/no-interlock.json)
+cli_case(config_bad_interlock EXIT 1
+  STDERR "bad-interlock\.json:3: interlock\.fist_min_flexion_deg: must be >= 0 and <= 360, got 400"
+  ARGS config --check ${HANDLOCO_TEST_INPUT_ROOT}/cli_eval/bad-interlock.json)
+cli_case(eval_ood_gate EXIT 0 STDOUT "safeguard: ood-gate \\(the figures above\\).*the MLP alone: accuracy"
+  ARGS eval --model ${fixtures}/model.json --data ${fixtures}/heldout.capture.csv --safeguard ood-gate
+    --ood-reference ${fixtures}/train.capture.csv)
+cli_case(eval_ood_gate_needs_reference EXIT 1 STDERR "--safeguard ood-gate needs --ood-reference"
+  ARGS eval --model ${fixtures}/model.json --data ${fixtures}/heldout.capture.csv --safeguard ood-gate)
+cli_case(eval_ood_reference_without_gate EXIT 1 STDERR "--ood-reference is for --safeguard ood-gate only"
+  ARGS eval --model ${fixtures}/model.json --data ${fixtures}/heldout.capture.csv
+    --ood-reference ${fixtures}/train.capture.csv)
+cli_case(eval_bad_safeguard EXIT 2 STDERR "--safeguard"
+  ARGS eval --model ${fixtures}/model.json --data ${fixtures}/heldout.capture.csv --safeguard vibes)
+cli_case(eval_safeguard_needs_motion_classes EXIT 1 STDERR "--safeguard interlock needs a model with fist, pointing and unknown"
+  ARGS eval --model ${fixtures}/other_classes_model.json --data ${fixtures}/other_classes.capture.csv
+    --safeguard interlock)
 cli_case(eval_other_classes EXIT 0
   STDOUT "accuracy.*no operating point: the model has no fist and pointing classes.*calibration"
   ARGS eval --model ${fixtures}/other_classes_model.json --data ${fixtures}/other_classes.capture.csv)

@@ -1,4 +1,5 @@
-// The shipped models on the real hand sets in ../shared, held to the targets
+// The shipped pipe (the models behind the default config's interlock) on the
+// real hand sets in ../shared, held to the targets
 // (assets/models/README.md: accuracy >= 98.5 % and under 1 % of real still
 // frames starting a motion at the gesture filter's enter probability) where
 // they meet them today, so that CI catches a model or a pipe change that loses
@@ -34,18 +35,25 @@ constexpr const char* kAsl = "data/hands/mediapipe_asl_graudt/asl_landmarks_all.
 
 struct Scores {
   double accuracy = 0.0;
-  OperatingPoint point;
+  OperatingPoint point;      // the pipe's: MLP and interlock
+  OperatingPoint mlp_point;  // the MLP alone
 };
 
 Scores score(const std::string& model_name, const fs::path& capture) {
   const GestureModel model = load_model(fs::path(HANDLOCO_SOURCE_DIR) / "assets" / "models" / model_name);
   const std::vector<fs::path> files{capture};
   const LabelledDataset data = load_labelled_dataset(files, model.feature_set, model.classes);
-  const ModelEvaluation evaluation =
-      evaluate_model(model, data, default_config().filter.enter_probability);
+  const PipelineParams shipped = default_config();
+  Safeguard interlock;
+  interlock.interlock = shipped.interlock;
+  const ModelEvaluation evaluation = evaluate_model(model, data, shipped.filter.enter_probability, interlock);
   Scores s;
   s.accuracy = evaluation.report.accuracy;
   s.point = evaluation.operating_point.value();
+  s.mlp_point = evaluation.mlp.value().operating_point.value();
+  std::printf("  the MLP alone: false motions %lld, misses %lld; the interlock vetoed %lld frames (%lld still)\n",
+              static_cast<long long>(s.mlp_point.false_motions), static_cast<long long>(s.mlp_point.misses),
+              static_cast<long long>(evaluation.vetoed), static_cast<long long>(evaluation.vetoed_still));
   std::printf("%s on %s: %zu frames, accuracy %.2f %%, false motions %lld of %lld (%.2f %%), misses %lld of %lld "
               "(%.2f %%) at %.2f\n",
               model_name.c_str(), capture.filename().string().c_str(), data.frames(), 100.0 * s.accuracy,
@@ -73,6 +81,7 @@ TEST(RealDataTargets, BothModelsOnTheRealQuestPoses) {
   for (const char* model : {"gesture-pose.json", "gesture-position.json"}) {
     const Scores s = score(model, test::shared_path(test::kQuestPoses));
     EXPECT_GE(s.accuracy, kAccuracyTarget) << model;
+    EXPECT_EQ(s.point.misses, 0) << model << ": the interlock must not cost a real Quest fist or pointing hand";
     EXPECT_LT(s.point.false_motion_rate(), kFalseMotionTarget) << model;
     EXPECT_EQ(s.point.still_frames, 10) << model;
   }
@@ -92,6 +101,10 @@ TEST(RealDataTargets, ThePositionModelOnRealAslHandsIsReported) {
   // figures are printed for the log, and the set must at least be read whole.
   const Scores s = score("gesture-position.json", asl_capture(false));
   EXPECT_EQ(s.point.still_frames + s.point.motion_frames, 8480);
+  // What the interlock wins is held (docs/interlock.md: 235 false motions of
+  // the MLP alone, 177 behind the interlock, and not one miss more).
+  EXPECT_LT(s.point.false_motions, s.mlp_point.false_motions * 8 / 10);
+  EXPECT_LE(s.point.misses, s.mlp_point.misses + s.point.motion_frames / 100);
 }
 
 }  // namespace

@@ -1,11 +1,14 @@
 #include "handloco/learn/dataset.hpp"
 
 #include <algorithm>
+#include <limits>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
 #include "handloco/io/capture_reader.hpp"
 #include "handloco/pipe/feature_sets.hpp"
+#include "handloco/pipe/interlock.hpp"
 #include "handloco/io/input_error.hpp"
 
 namespace handloco {
@@ -133,6 +136,7 @@ LabelledDataset load_labelled_dataset(std::span<const std::filesystem::path> fil
   const std::size_t width = extractor.width();
   std::vector<float> values;  // column after column; becomes `features` at the end
   std::vector<float> scratch(width);
+  std::vector<float> flexions;  // four per used frame; becomes `finger_flexion`
 
   for (const std::filesystem::path& path : files) {
     CaptureReader reader(path);
@@ -171,6 +175,10 @@ LabelledDataset load_labelled_dataset(std::span<const std::filesystem::path> fil
       ++stats.frames_per_class[static_cast<std::size_t>(label)];
       data.labels.push_back(label);
       values.insert(values.end(), scratch.begin(), scratch.end());
+      const std::optional<std::array<float, 4>> flexion = long_finger_flexion(row.frame);
+      for (std::size_t finger = 0; finger < 4; ++finger) {
+        flexions.push_back(flexion ? (*flexion)[finger] : std::numeric_limits<float>::quiet_NaN());
+      }
     }
     if (extractor.info().needs_orientations && saw_active && !saw_orientation) {
       throw InputError(stats.file, 0,
@@ -183,6 +191,8 @@ LabelledDataset load_labelled_dataset(std::span<const std::filesystem::path> fil
   }
   data.features = Eigen::Map<const Eigen::MatrixXf>(values.data(), static_cast<Eigen::Index>(width),
                                                     static_cast<Eigen::Index>(data.labels.size()));
+  data.finger_flexion =
+      Eigen::Map<const Eigen::Matrix4Xf>(flexions.data(), 4, static_cast<Eigen::Index>(data.labels.size()));
   return data;
 }
 

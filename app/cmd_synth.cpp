@@ -31,6 +31,7 @@ struct SynthFlags {
   std::string main_hand;  // empty: right if written, else the one hand written
   std::string families;
   bool no_noise = false;
+  double depth_noise_m = 0.0;
   std::filesystem::path events;
 };
 
@@ -67,7 +68,8 @@ std::string family_list() {
   std::string s;
   for (const synth::FamilyInfo& info : synth::kFamilies) {
     s += "  " + std::string(info.name) + std::string(16 - std::min<std::size_t>(15, info.name.size()), ' ') +
-         std::string(synth::class_label(info.target)) + (info.hard_negative ? ", hard negative" : "") + ": " +
+         std::string(synth::class_label(info.target)) + (info.hard_negative ? ", hard negative" : "") +
+         (info.in_default_mix ? "" : ", only when named") + ": " +
          std::string(info.description) + "\n";
   }
   return s;
@@ -77,13 +79,21 @@ int run(const SynthFlags& f) {
   const std::vector<Hand> hands = parse_hands(f.hands);
   const synth::FamilyMix mix =
       f.families.empty() ? synth::FamilyMix::all() : synth::FamilyMix::balanced(synth::parse_families(f.families));
-  const synth::TrackerNoise noise = f.no_noise ? synth::TrackerNoise::none() : synth::TrackerNoise{};
+  synth::TrackerNoise noise = f.no_noise ? synth::TrackerNoise::none() : synth::TrackerNoise{};
+  // One camera's depth: a finger's collapse (its tip) is the larger share, each joint a third of it.
+  noise.depth_finger_sd_m = static_cast<float>(f.depth_noise_m);
+  noise.depth_joint_sd_m = static_cast<float>(f.depth_noise_m / 3.0);
   std::ostringstream rate;
   rate << f.rate_hz;
   std::vector<std::pair<std::string, std::string>> settings = {
       {"seed", std::to_string(f.demo ? synth::kDemoNoiseSeed : f.seed)},
       {"rate_hz", rate.str()},
       {"noise", f.no_noise ? "none" : "default"}};
+  if (f.depth_noise_m > 0.0) {
+    std::ostringstream depth;
+    depth << f.depth_noise_m;
+    settings.emplace_back("depth_noise_m", depth.str());
+  }
 
   synth::CaptureCounts counts;
   std::optional<synth::Sequence> sequence;
@@ -182,8 +192,13 @@ void add_synth_command(CLI::App& app, Action& action) {
                   "gesture families to draw, comma-separated: names below, or fist, pointing, unknown (all unknown "
                   "families), hard-negatives; classes are balanced")
       ->check(parses([](const std::string& s) { synth::parse_families(s); }))
-      ->option_text("LIST (default: all)");
+      ->option_text("LIST (default: every family but those drawn only when named)");
   cmd->add_flag("--no-noise", flags->no_noise, "no tracker noise: exact poses, every joint valid, no dropouts");
+  cmd->add_option("--depth-noise", flags->depth_noise_m,
+                  "depth noise along stage Z, as a single camera sees a hand (MediaPipe): a finger's tip moves by "
+                  "this standard deviation (metres), its joints in proportion, every joint by a third of it more")
+      ->check(CLI::Range(0.0, 0.1))
+      ->option_text("METRES (default: 0, none)");
   add_path_option(cmd, "--events", flags->events,
                   "--sequence/--demo: also write the segments' exact times (onsets) and dropouts as CSV")
       ->option_text("FILE");

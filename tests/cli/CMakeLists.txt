@@ -284,6 +284,9 @@ cli_case(synth_sequence_events EXIT 0 STDOUT "synth: .*rows"
   FILES <out>/synth-seq.capture.csv <out>/synth-seq.events.csv
   ARGS synth --sequence 5 --seed 4 --rate 72 --events <out>/synth-seq.events.csv --out <out>/synth-seq.capture.csv)
 cli_case(synth_needs_one_kind EXIT 2 STDERR "--frames|--sequence|--demo" ARGS synth --out <out>/synth-none.csv)
+cli_case(synth_depth_noise_out_of_range EXIT 2 STDERR "--depth-noise" ARGS synth --frames 10 --depth-noise 0.5 --out <out>/synth-depth.csv)
+cli_case(synth_depth_noise EXIT 0 STDOUT "synth: 20 rows" FILES <out>/synth-depth.csv
+  ARGS synth --frames 10 --depth-noise 0.01 --out <out>/synth-depth.csv)
 cli_case(synth_two_kinds EXIT 2 STDERR "excludes" ARGS synth --frames 10 --demo --out <out>/synth-two.csv)
 cli_case(synth_unknown_family EXIT 2 STDERR "juggling" ARGS synth --frames 10 --families juggling --out <out>/synth-f.csv)
 cli_case(synth_bad_rate EXIT 2 STDERR "--rate" ARGS synth --frames 10 --rate -5 --out <out>/synth-r.csv)

@@ -227,8 +227,10 @@ TEST(Demo, FollowsItsScript) {
       {Family::Relaxed, "unknown"}, {Family::Fist, "fist"},     {Family::Relaxed, "unknown"},
       {Family::Pointing, "pointing"}, {Family::Relaxed, "unknown"}, {Family::V, "unknown"},
       {Family::L, "unknown"},        {Family::ThumbsUp, "unknown"}, {Family::Horns, "unknown"},
-      {Family::Pinch, "unknown"},    {Family::Three, "unknown"},  {Family::HalfCurl, "unknown"},
+      {Family::Pinch, "unknown"},    {Family::Three, "unknown"},  {Family::HalfCurl, "excluded"},
       {Family::Shaka, "unknown"},    {Family::Relaxed, "unknown"}};
+  // The half-curl (an index half out beside half-curled fingers) sits on the
+  // pointing boundary since pointing takes folded fingers: `excluded`.
   ASSERT_EQ(right.segments.size(), script.size());
   for (std::size_t i = 0; i < script.size(); ++i) {
     EXPECT_EQ(right.segments[i].family, script[i].first) << i;

@@ -93,6 +93,52 @@ FingerAngles loosely_curled(Finger f, Rng& rng) {
   const FingerAngles base{50.0f, real(QuestPose::Fist, f).mcp_abduction, 75.0f, 50.0f};
   return around(base, {-12.0f, 15.0f, -15.0f, 15.0f}, rng);
 }
+// Resting on the thumb's tip or pad (ASL D, O): knuckle and middle joint half bent.
+FingerAngles resting_on_thumb(Finger f, Rng& rng) {
+  const FingerAngles base{40.0f, real(QuestPose::Fist, f).mcp_abduction * 0.5f, 56.0f, 37.0f};
+  return around(base, {-8.0f, 10.0f, -10.0f, 12.0f}, rng);
+}
+// Curved as in an O: the knuckle a little, the middle joint well bent.
+FingerAngles ring_curved(Finger f, Rng& rng) {
+  const FingerAngles base{22.0f, real(QuestPose::Fist, f).mcp_abduction * 0.5f, 64.0f, 42.0f};
+  return around(base, {-7.0f, 7.0f, -10.0f, 12.0f}, rng);
+}
+FingerAngles ball_curved(Finger f, Rng& rng) {
+  const FingerAngles base{15.0f, real(QuestPose::Flat, f).mcp_abduction, 40.0f, 28.0f};
+  return around(base, {-8.0f, 8.0f, -10.0f, 10.0f}, rng);
+}
+FingerAngles hooked(Finger f, Rng& rng) {
+  const FingerAngles base{12.0f, real(QuestPose::Flat, f).mcp_abduction, 92.0f, 58.0f};
+  return around(base, {-10.0f, 10.0f, -10.0f, 10.0f}, rng);
+}
+FingerAngles tips_down(Finger f, Rng& rng) {
+  const FingerAngles base{18.0f, real(QuestPose::Fist, f).mcp_abduction * 0.5f, 98.0f, 62.0f};
+  return around(base, {-10.0f, 8.0f, -10.0f, 8.0f}, rng);
+}
+// Around a cup or a thick handle, 5-8 cm across (a thin handle is a fist, and
+// the rule says so: docs/synthesizer.md).
+FingerAngles wrapped(Finger f, Rng& rng) {
+  const FingerAngles base{24.0f, real(QuestPose::Fist, f).mcp_abduction * 0.6f, 60.0f, 40.0f};
+  return around(base, {-8.0f, 6.0f, -8.0f, 10.0f}, rng);
+}
+FingerAngles arched(Finger f, Rng& rng) {  // typing: the middle joints well bent
+  const FingerAngles base{22.0f, real(QuestPose::Flat, f).mcp_abduction, 58.0f, 36.0f};
+  return around(base, {-8.0f, 8.0f, -6.0f, 10.0f}, rng);
+}
+FingerAngles half_open(Finger f, Rng& rng) {
+  const FingerAngles base{12.0f, real(QuestPose::Flat, f).mcp_abduction, 20.0f, 12.0f};
+  return around(base, {-8.0f, 8.0f, -10.0f, 10.0f}, rng);
+}
+// One of scissors' or walking fingers: bent at the knuckle, the rest of it
+// straight (so not folded: pose_rule.hpp).
+FingerAngles knuckle_bent(Finger f, Rng& rng) {
+  const FingerAngles base{35.0f, real(QuestPose::Flat, f).mcp_abduction, 8.0f, 5.0f};
+  return around(base, {-15.0f, 15.0f, -8.0f, 8.0f}, rng);
+}
+FingerAngles hanging(Finger f, Rng& rng) {
+  const FingerAngles base{62.0f, real(QuestPose::Flat, f).mcp_abduction, 35.0f, 22.0f};
+  return around(base, {-15.0f, 15.0f, -15.0f, 20.0f}, rng);
+}
 FingerAngles random_finger(Rng& rng) {
   FingerAngles f;
   f.mcp_flexion = rng.uniformf(-15.0f, 90.0f);
@@ -140,6 +186,12 @@ ThumbAngles thumb_spread(Rng& rng) { return around({-5.0f, 35.0f, 0.0f, -15.0f, 
 ThumbAngles thumb_up(Rng& rng) { return around({-8.0f, 44.0f, 0.0f, -15.0f, -5.0f}, {6, 11, 2, 8, 8}, rng); }
 ThumbAngles thumb_l(Rng& rng) { return around({-7.0f, 56.0f, 0.0f, -10.0f, -3.0f}, {4, 4, 2, 5, 5}, rng); }
 ThumbAngles thumb_folded(Rng& rng) { return around({58.0f, -5.0f, 0.0f, 30.0f, 35.0f}, {5, 5, 2, 10, 10}, rng); }
+// Under two or three curled fingers, its tip between them (ASL M, N, T).
+ThumbAngles thumb_under(Rng& rng) { return around({56.0f, -6.0f, 0.0f, 22.0f, 18.0f}, {6, 5, 2, 8, 10}, rng); }
+// Opposed to the fingers, as around a ball, a cup or in an O.
+ThumbAngles thumb_opposed(Rng& rng) { return around({32.0f, 28.0f, 4.0f, 12.0f, 18.0f}, {8, 8, 2, 10, 12}, rng); }
+// Between index and middle (ASL K).
+ThumbAngles thumb_between(Rng& rng) { return around({28.0f, 18.0f, 0.0f, 5.0f, 5.0f}, {6, 6, 2, 8, 8}, rng); }
 ThumbAngles thumb_random(Rng& rng) {
   const JointLimits& l = kJointLimits;
   return {rng.uniformf(l.cmc_flexion.min, l.cmc_flexion.max), rng.uniformf(l.cmc_abduction.min, l.cmc_abduction.max),
@@ -242,6 +294,8 @@ HandPose draw(Family family, Rng& rng) {
       p.thumb = around({20.0f, 15.0f, 0.0f, 20.0f, 40.0f}, kThumbPlay, rng);
       break;
     case Family::HalfCurl:
+      // On the boundary since pointing takes folded fingers (docs/synthesizer.md):
+      // an index half out beside half-curled fingers is `excluded` in two draws of three.
       p = with_fingers(half_curled, half_curled, half_curled, half_curled, rng);
       p.thumb = rng.chance(0.5) ? thumb_relaxed(rng) : thumb_beside(rng);
       break;
@@ -318,7 +372,9 @@ HandPose draw(Family family, Rng& rng) {
       const std::array<double, 3> w = {0.4, 0.3, 0.3};
       const Finger other = std::array{Finger::Middle, Finger::Ring, Finger::Little}[rng.weighted(w)];
       // Straight to well bent: the bent end is the boundary the model must learn.
-      p.finger(other) = around(real(QuestPose::Flat, other), {-10.0f, 32.0f, 0.0f, 38.0f}, rng);
+      // (Bent further, a finger is "folded", and folded fingers beside an
+      // extended index make a pointing hand: the rule's band starts there.)
+      p.finger(other) = around(real(QuestPose::Flat, other), {-10.0f, 24.0f, 0.0f, 26.0f}, rng);
       p.thumb = rng.chance(0.5) ? thumb_out(rng) : thumb_over_fingers(rng);
       break;
     }
@@ -326,6 +382,107 @@ HandPose draw(Family family, Rng& rng) {
       for (Finger f : kLongFingers) p.finger(f) = random_finger(rng);
       p.thumb = thumb_random(rng);
       break;
+    case Family::FistLoose: {
+      for (Finger f : kLongFingers) p.finger(f) = curled(f, rng, Curl::Looser);
+      const std::array<double, 4> w = {0.3, 0.3, 0.2, 0.2};
+      const std::size_t thumb = rng.weighted(w);
+      p.thumb = thumb == 0 ? thumb_over(rng) : (thumb == 1 ? thumb_beside(rng) : (thumb == 2 ? thumb_under(rng) : thumb_tucked_in(rng)));
+      break;
+    }
+    case Family::FistThumbUnder:
+      for (Finger f : kLongFingers) p.finger(f) = curled(f, rng, rng.chance(0.5) ? Curl::Tight : Curl::Looser);
+      p.thumb = thumb_under(rng);
+      break;
+    case Family::PointingD: {
+      p.finger(Finger::Index) = around(quest_pose_angles(QuestPose::Point).finger(Finger::Index), {-15, 15, -10, 14}, rng);
+      for (Finger f : {Finger::Middle, Finger::Ring, Finger::Little}) p.finger(f) = resting_on_thumb(f, rng);
+      p.thumb = thumb_on_middle(rng);
+      break;
+    }
+    case Family::PointingLoose: {
+      p.finger(Finger::Index) = around(quest_pose_angles(QuestPose::Point).finger(Finger::Index), {-15, 15, -10, 14}, rng);
+      for (Finger f : {Finger::Middle, Finger::Ring, Finger::Little}) p.finger(f) = loosely_curled(f, rng);
+      p.thumb = rng.chance(0.5) ? thumb_out(rng) : thumb_over_fingers(rng);
+      break;
+    }
+    case Family::O:
+      p = with_fingers(ring_curved, ring_curved, ring_curved, ring_curved, rng);
+      p.thumb = thumb_opposed(rng);
+      break;
+    case Family::C:
+      p = with_fingers(ball_curved, ball_curved, ball_curved, ball_curved, rng);
+      p.thumb = thumb_opposed(rng);
+      p.thumb.cmc_abduction += 8.0f;  // the C's gap
+      break;
+    case Family::U:
+    case Family::R: {
+      p = with_fingers(extended, extended, curled_tight, curled_tight, rng);
+      // Together (U, H); or pressed across each other (R): the kinematics has no
+      // contact, so R is the two drawn toward and slightly past each other.
+      const float toward = family == Family::U ? rng.uniformf(-1.0f, 3.0f) : rng.uniformf(4.0f, 9.0f);
+      p.finger(Finger::Index).mcp_abduction = real(QuestPose::Flat, Finger::Index).mcp_abduction - toward;
+      p.finger(Finger::Middle).mcp_abduction = real(QuestPose::Flat, Finger::Middle).mcp_abduction + 0.5f * toward;
+      p.thumb = rng.chance(0.6) ? thumb_over_fingers(rng) : thumb_over(rng);
+      break;
+    }
+    case Family::K: {
+      p = with_fingers(extended, curled_tight, curled_tight, curled_tight, rng);
+      p.finger(Finger::Middle) = around(FingerAngles{45.0f, 0.0f, 6.0f, 4.0f}, FingerSpread{-12.0f, 12.0f, -6.0f, 12.0f}, rng);
+      p.finger(Finger::Index).mcp_abduction += rng.uniformf(4.0f, 12.0f);
+      p.thumb = thumb_between(rng);
+      break;
+    }
+    case Family::X:
+      p = with_fingers(hooked, curled_tight, curled_tight, curled_tight, rng);
+      p.thumb = rng.chance(0.5) ? thumb_over_fingers(rng) : thumb_over(rng);
+      break;
+    case Family::E:
+      p = with_fingers(tips_down, tips_down, tips_down, tips_down, rng);
+      p.thumb = thumb_folded(rng);
+      break;
+    case Family::ThumbTouch: {
+      p = with_fingers(extended, extended, extended, extended, rng);
+      spread(p, rng.uniformf(2.0f, 12.0f));
+      const Finger bent = rng.chance(0.5) ? Finger::Middle : Finger::Ring;
+      p.finger(bent) = around(FingerAngles{48.0f, real(QuestPose::Flat, bent).mcp_abduction, 42.0f, 28.0f},
+                              FingerSpread{-10.0f, 10.0f, -12.0f, 12.0f}, rng);
+      p.thumb = thumb_opposed(rng);
+      break;
+    }
+    case Family::HalfOpen:
+      p = with_fingers(half_open, half_open, half_open, half_open, rng);
+      spread(p, rng.uniformf(0.0f, 10.0f));
+      p.thumb = rng.chance(0.5) ? thumb_relaxed(rng) : thumb_spread(rng);
+      break;
+    case Family::Grip:
+      p = with_fingers(wrapped, wrapped, wrapped, wrapped, rng);
+      p.thumb = rng.chance(0.7) ? thumb_opposed(rng) : thumb_beside(rng);
+      break;
+    case Family::Typing:
+      p = with_fingers(arched, arched, arched, arched, rng);
+      spread(p, rng.uniformf(0.0f, 8.0f));
+      p.thumb = thumb_relaxed(rng);
+      break;
+    case Family::Scissors: {
+      const FingerState others = rng.chance(0.5) ? relaxed : curled_tight;
+      p = with_fingers(extended, knuckle_bent, others, others, rng);
+      if (rng.chance(0.5)) {  // the other way round: the flexions trade places, each keeps its spread
+        FingerAngles& a = p.finger(Finger::Index);
+        FingerAngles& b = p.finger(Finger::Middle);
+        std::swap(a.mcp_flexion, b.mcp_flexion);
+        std::swap(a.pip_flexion, b.pip_flexion);
+        std::swap(a.dip_flexion, b.dip_flexion);
+      }
+      p.thumb = rng.chance(0.5) ? thumb_relaxed(rng) : thumb_over_fingers(rng);
+      break;
+    }
+    case Family::FingerDown: {
+      p = rng.chance(0.5) ? with_fingers(extended, extended, extended, extended, rng) : around_real(QuestPose::Flat, rng);
+      const Finger down = std::array{Finger::Index, Finger::Middle, Finger::Ring, Finger::Little}[rng.index(4)];
+      p.finger(down) = hanging(down, rng);
+      p.thumb = rng.chance(0.5) ? thumb_flat(rng) : thumb_spread(rng);
+      break;
+    }
   }
   return clamped(p);
 }
@@ -367,7 +524,9 @@ FamilyMix FamilyMix::balanced(std::span<const Family> families) {
 
 FamilyMix FamilyMix::all() {
   std::vector<Family> every;
-  for (const FamilyInfo& info : kFamilies) every.push_back(info.family);
+  for (const FamilyInfo& info : kFamilies) {
+    if (info.in_default_mix) every.push_back(info.family);
+  }
   return balanced(every);
 }
 

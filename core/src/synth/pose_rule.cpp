@@ -43,6 +43,13 @@ Truth finger_extended(const FingerAngles& f, const PoseRuleThresholds& t) {
   return Truth::Maybe;
 }
 
+Truth finger_folded(const FingerAngles& f, const PoseRuleThresholds& t) {
+  const float sum = f.mcp_flexion + f.pip_flexion;
+  if (f.mcp_flexion <= t.unfolded_mcp || f.pip_flexion <= t.unfolded_pip || sum <= t.unfolded_sum) return Truth::No;
+  if (f.mcp_flexion >= t.folded_mcp && f.pip_flexion >= t.folded_pip && sum >= t.folded_sum) return Truth::Yes;
+  return Truth::Maybe;
+}
+
 float thumb_radial_angle(const HandPose& pose) {
   const HandJoints j = pose_right_hand(reference_skeleton(), pose);
   const Eigen::Vector3f d =
@@ -59,8 +66,8 @@ Truth is_fist(const HandPose& pose, const PoseRuleThresholds& t) {
 
 Truth is_pointing(const HandPose& pose, const PoseRuleThresholds& t) {
   const Truth fingers =
-      all({finger_extended(pose.finger(Finger::Index), t), finger_curled(pose.finger(Finger::Middle), t),
-           finger_curled(pose.finger(Finger::Ring), t), finger_curled(pose.finger(Finger::Little), t)});
+      all({finger_extended(pose.finger(Finger::Index), t), finger_folded(pose.finger(Finger::Middle), t),
+           finger_folded(pose.finger(Finger::Ring), t), finger_folded(pose.finger(Finger::Little), t)});
   if (fingers == Truth::No) return Truth::No;
   return all({fingers, at_least(thumb_radial_angle(pose), t.not_l_deg, t.l_deg)});
 }

@@ -2,6 +2,7 @@
 
 #include "handloco/synth/tracker_noise.hpp"
 
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -21,6 +22,27 @@ Eigen::Quaternionf small_rotation(double x, double y, double z) {
 }
 
 }  // namespace
+
+void TrackerNoiseState::add_depth_noise(HandFrame& frame, Rng& rng) const {
+  // Drawn fresh each frame: a single camera's depth error is not the
+  // tracker's smoothed jitter.
+  for (JointPose& joint : frame.joints) {
+    joint.position.z() += static_cast<float>(rng.normal(0.0, noise_.depth_joint_sd_m));
+  }
+  constexpr std::array<std::array<Joint, 4>, 5> kChains = {{
+      {Joint::ThumbMetacarpal, Joint::ThumbProximal, Joint::ThumbDistal, Joint::ThumbTip},
+      {Joint::IndexProximal, Joint::IndexIntermediate, Joint::IndexDistal, Joint::IndexTip},
+      {Joint::MiddleProximal, Joint::MiddleIntermediate, Joint::MiddleDistal, Joint::MiddleTip},
+      {Joint::RingProximal, Joint::RingIntermediate, Joint::RingDistal, Joint::RingTip},
+      {Joint::LittleProximal, Joint::LittleIntermediate, Joint::LittleDistal, Joint::LittleTip},
+  }};
+  for (const auto& chain : kChains) {
+    const double offset = rng.normal(0.0, noise_.depth_finger_sd_m);
+    for (std::size_t k = 1; k < chain.size(); ++k) {
+      frame[chain[k]].position.z() += static_cast<float>(offset * static_cast<double>(k) / 3.0);
+    }
+  }
+}
 
 void TrackerNoiseState::advance(double dt_s, Rng& rng) {
   // Ornstein-Uhlenbeck step with unit variance: x' = a x + sqrt(1 - a^2) n.
@@ -51,6 +73,8 @@ void TrackerNoiseState::apply(HandFrame& frame, double dt_s, Rng& rng) {
                                      static_cast<float>(jp * s[2]));
     joint.orientation = (turn * joint.orientation * small_rotation(jo * s[3], jo * s[4], jo * s[5])).normalized();
   }
+
+  if (noise_.depth_joint_sd_m > 0.0f || noise_.depth_finger_sd_m > 0.0f) add_depth_noise(frame, rng);
 
   if (rng.chance(noise_.untracked_joints_rate)) {
     const std::size_t n = 1 + rng.index(4);

@@ -50,6 +50,24 @@ enum class Family : std::uint8_t {
   LittleOut,
   IndexPlus,
   RandomCurl,
+  // Issue 13: every static ASL handshape and the everyday poses a hand passes through.
+  FistLoose,
+  FistThumbUnder,
+  PointingD,
+  PointingLoose,
+  O,
+  C,
+  U,
+  R,
+  K,
+  X,
+  E,
+  ThumbTouch,
+  HalfOpen,
+  Grip,
+  Typing,
+  Scissors,
+  FingerDown,
 };
 
 struct FamilyInfo {
@@ -58,9 +76,14 @@ struct FamilyInfo {
   GestureClass target;
   bool hard_negative;
   std::string_view description;
+  // In FamilyMix::all(), what `handloco synth` draws unless told: every family
+  // but six whose fingers are as flexed as a fist's (e, o, c, x, grip, typing).
+  // Trained on, they cost real fists (A, M, S) more than they saved
+  // (assets/models/README.md); they are drawn when named, or as hard negatives.
+  bool in_default_mix = true;
 };
 
-inline constexpr std::array<FamilyInfo, 23> kFamilies = {{
+inline constexpr std::array<FamilyInfo, 40> kFamilies = {{
     {Family::Fist, "fist", GestureClass::Fist, false, "all fingers curled; thumb over, beside or tucked in"},
     {Family::Pointing, "pointing", GestureClass::Pointing, false,
      "index extended (straight to slightly bent), others curled; thumb out or tucked"},
@@ -86,6 +109,30 @@ inline constexpr std::array<FamilyInfo, 23> kFamilies = {{
     {Family::IndexPlus, "index-plus", GestureClass::Unknown, true,
      "index plus one other finger extended (middle, ring or little), others curled"},
     {Family::RandomCurl, "random-curl", GestureClass::Unknown, false, "every joint at a random angle"},
+    {Family::FistLoose, "fist-loose", GestureClass::Fist, false,
+     "a loose fist: every finger curled just past the rule's threshold; any thumb"},
+    {Family::FistThumbUnder, "fist-thumb-under", GestureClass::Fist, false,
+     "a fist with the thumb under two or three fingers (ASL M, N, T)"},
+    {Family::PointingD, "pointing-d", GestureClass::Pointing, false,
+     "index extended, the others resting on the thumb (ASL D)"},
+    {Family::PointingLoose, "pointing-loose", GestureClass::Pointing, false,
+     "index extended, the others loosely curled"},
+    {Family::O, "o", GestureClass::Unknown, true, "fingers curved to meet the thumb in a ring (ASL O, 0)", false},
+    {Family::C, "c", GestureClass::Unknown, false, "fingers and thumb curved as around a ball (ASL C)", false},
+    {Family::U, "u", GestureClass::Unknown, true, "index and middle extended together (ASL U, H)"},
+    {Family::R, "r", GestureClass::Unknown, true, "index and middle extended, pressed across each other (ASL R)"},
+    {Family::K, "k", GestureClass::Unknown, true, "index up, middle half out, thumb between (ASL K, P)"},
+    {Family::X, "x", GestureClass::Unknown, true, "index hooked, others curled (ASL X)", false},
+    {Family::E, "e", GestureClass::Unknown, true, "fingertips bent down onto the thumb, knuckles straight (ASL E)", false},
+    {Family::ThumbTouch, "thumb-touch", GestureClass::Unknown, false,
+     "the thumb bent toward the middle or ring finger, the others extended (numbers 7, 8)"},
+    {Family::HalfOpen, "half-open", GestureClass::Unknown, false, "between relaxed and open"},
+    {Family::Grip, "grip", GestureClass::Unknown, true, "holding a handle or a cup: fingers wrapped, thumb opposed", false},
+    {Family::Typing, "typing", GestureClass::Unknown, false, "a typing claw: fingers arched, tips down", false},
+    {Family::Scissors, "scissors", GestureClass::Unknown, true,
+     "index and middle in different non-curled states (walking fingers, scissors), others relaxed or curled"},
+    {Family::FingerDown, "finger-down", GestureClass::Unknown, false,
+     "an open or flat hand with one finger hanging down"},
 }};
 
 const FamilyInfo& family_info(Family f);
@@ -110,6 +157,7 @@ struct FamilyMix {
   // Classes in equal shares (a third each when all three are present), and
   // within unknown, hard negatives twice as often as the other families.
   static FamilyMix balanced(std::span<const Family> families);
+  // The default mix: every family with in_default_mix, balanced.
   static FamilyMix all();
   Family draw(Rng& rng) const;
 };

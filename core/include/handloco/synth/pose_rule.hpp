@@ -5,8 +5,9 @@
 //
 //   fist     = every long finger curled, and the thumb not sticking out
 //              (a thumbs-up is not a fist)
-//   pointing = index extended, middle, ring and little curled, and the thumb
-//              not spread into an "L"
+//   pointing = index extended, middle, ring and little folded (curled into
+//              the palm, loosely curled, or resting on the thumb as in ASL's
+//              D), and the thumb not spread into an "L"
 //   unknown  = neither
 //
 // Each predicate is three-valued: yes, no, or "maybe" inside a band around
@@ -44,6 +45,11 @@ struct PoseRuleThresholds {
   float uncurled_mcp = 30.0f, uncurled_pip = 50.0f;
   float extended_mcp = 30.0f, extended_pip = 30.0f;
   float unextended_mcp = 50.0f, unextended_pip = 50.0f;
+  // pointing's other fingers: folded (yes) when MCP >= folded_mcp, PIP >=
+  // folded_pip and MCP + PIP >= folded_sum; not (no) when MCP <=
+  // unfolded_mcp, PIP <= unfolded_pip or MCP + PIP <= unfolded_sum.
+  float folded_mcp = 25.0f, folded_pip = 40.0f, folded_sum = 80.0f;
+  float unfolded_mcp = 10.0f, unfolded_pip = 20.0f, unfolded_sum = 60.0f;
   // fist: thumb in (yes) at >= thumb_in_deg, out (no) at <= thumb_out_deg
   float thumb_in_deg = 55.0f, thumb_out_deg = 40.0f;
   // pointing: thumb not an L (yes) at >= not_l_deg, an L (no) at <= l_deg
@@ -54,6 +60,7 @@ inline constexpr PoseRuleThresholds kPoseRule{};
 
 Truth finger_curled(const FingerAngles& f, const PoseRuleThresholds& t = kPoseRule);
 Truth finger_extended(const FingerAngles& f, const PoseRuleThresholds& t = kPoseRule);
+Truth finger_folded(const FingerAngles& f, const PoseRuleThresholds& t = kPoseRule);
 // The thumb's angle from the radial axis, degrees, on the reference skeleton.
 float thumb_radial_angle(const HandPose& pose);
 

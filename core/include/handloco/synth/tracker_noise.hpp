@@ -19,6 +19,15 @@ struct TrackerNoise {
   // The whole hand shifted and turned about its wrist together.
   float hand_position_sd_m = 0.002f;
   float hand_orientation_sd_deg = 1.0f;
+  // Depth noise, for sources that see the hand from one camera (MediaPipe
+  // and other RGB trackers: their depth, along the camera axis, is their
+  // weakest coordinate). Off by default (a headset's tracker triangulates).
+  // Along stage Z, the axis an operator facing -Z sees along: each joint gets
+  // an independent offset of depth_joint_sd_m, and each long finger and the
+  // thumb one of depth_finger_sd_m that grows from 0 at its first joint to the
+  // whole at its tip, as a finger pointing at the camera collapses in depth.
+  float depth_joint_sd_m = 0.0f;
+  float depth_finger_sd_m = 0.0f;
   // Sequences: how long the jitter persists (first-order low pass, so that
   // consecutive frames are correlated as a tracker's smoothing makes them);
   // 0 gives white noise.
@@ -56,6 +65,7 @@ class TrackerNoiseState {
   void apply(HandFrame& frame, double dt_s, Rng& rng);
 
  private:
+  void add_depth_noise(HandFrame& frame, Rng& rng) const;
   // One low-passed standard normal per value: hand (6), then 6 per joint.
   static constexpr std::size_t kValues = 6 + 6 * kJointCount;
   void advance(double dt_s, Rng& rng);

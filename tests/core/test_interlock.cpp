@@ -68,19 +68,21 @@ TEST(Interlock, AStraightFingerHasNoFlexionAndAFoldedOneAddsItsAngles) {
 }
 
 // The thresholds come from the synthesizer: every fist and pointing hand it
-// labels passes (docs/interlock.md), the other families' motion is vetoed
+// labels passes, from all six motion families (docs/interlock.md), the other families' motion is vetoed
 // where their fingers say so, and either hand is checked the same way.
 TEST(Interlock, EverySyntheticFistAndPointingHandPassesAndOpenFingersAreVetoed) {
   const InterlockParams params;
   synth::Rng rng(5);
   int fists = 0, pointing = 0;
-  for (int i = 0; i < 4000; ++i) {
-    const Family family = i % 2 == 0 ? Family::Fist : Family::Pointing;
+  constexpr std::array<Family, 6> kMotions = {Family::Fist,     Family::FistLoose,    Family::FistThumbUnder,
+                                              Family::Pointing, Family::PointingD,    Family::PointingLoose};
+  for (int i = 0; i < 6000; ++i) {
+    const Family family = kMotions[static_cast<std::size_t>(i) % kMotions.size()];
     const synth::HandPose pose = synth::sample_pose(family, rng);
     if (synth::family_label(family, pose) == synth::kExcludedLabel) continue;
-    const Hand hand = i % 4 < 2 ? Hand::Right : Hand::Left;
+    const Hand hand = i % 12 < 6 ? Hand::Right : Hand::Left;
     const InterlockVerdict v = interlock_verdict(hand_of(pose, hand), params);
-    if (family == Family::Fist) {
+    if (synth::family_info(family).target == synth::GestureClass::Fist) {
       ++fists;
       EXPECT_TRUE(v.fist) << "fist draw " << i;
       EXPECT_FALSE(v.pointing) << "fist draw " << i;
@@ -90,8 +92,8 @@ TEST(Interlock, EverySyntheticFistAndPointingHandPassesAndOpenFingersAreVetoed) 
       EXPECT_FALSE(v.fist) << "pointing draw " << i;
     }
   }
-  EXPECT_GT(fists, 1500);
-  EXPECT_GT(pointing, 1500);
+  EXPECT_GT(fists, 2500);
+  EXPECT_GT(pointing, 2500);
   // Neither motion for hands with more than the index straight.
   for (Family family : {Family::Open, Family::Flat, Family::V, Family::Three, Family::Four, Family::IndexPlus}) {
     const InterlockVerdict v = interlock_verdict(hand_of(synth::canonical_pose(family)), params);
@@ -151,14 +153,22 @@ TEST(Interlock, InThePipeAnOpenHandTheMlpCallsAFistStaysStill) {
   for (int i = 0; i < 30; ++i) {
     open.t_ns = i * 11'000'000LL;
     const StepResult& r = pipe.step(open);
-    EXPECT_TRUE(r.interlocked);
+    // The filter engages after its 30 ms dwell; from then on the interlock holds the onset back.
+    EXPECT_EQ(r.interlocked, r.filter_state == FilterState::Engaged) << i;
     EXPECT_EQ(r.mode, Mode::Fixed);
-    EXPECT_EQ(pipe.model().classes[static_cast<std::size_t>(r.gesture)], "unknown");
-    EXPECT_GT(r.hands[static_cast<std::size_t>(Hand::Right)].mlp_probabilities[0], 0.99f);
-    EXPECT_FLOAT_EQ(r.probabilities[0], 0.0f);
+    EXPECT_EQ(pipe.model().classes[static_cast<std::size_t>(r.gesture)], "fist");
+    EXPECT_GT(r.probabilities[0], 0.99f);  // the MLP's own figures
   }
+  EXPECT_TRUE(pipe.last().interlocked);
+  // The fingers close: the onset the filter has held since is let through at once, no new dwell.
+  fist.t_ns = 30 * 11'000'000LL;
+  EXPECT_EQ(pipe.step(fist).mode, Mode::Translation);
+  EXPECT_FALSE(pipe.last().interlocked);
+  // A motion under way is the filter's to end: an open frame inside the fist does not stop it.
+  open.t_ns = 31 * 11'000'000LL;
+  EXPECT_EQ(pipe.step(open).mode, Mode::Translation);
   Mode mode = Mode::Fixed;
-  for (int i = 30; i < 60; ++i) {
+  for (int i = 32; i < 60; ++i) {
     fist.t_ns = i * 11'000'000LL;
     const StepResult& r = pipe.step(fist);
     EXPECT_FALSE(r.interlocked);

@@ -161,30 +161,11 @@ void Pipeline::classify(const HandInput& input, Hand hand, std::int64_t t_ns) {
     out.classified = out.features == FeatureStatus::Ok;
     if (out.classified) {
       model_.predict(feature_buffer_.data(), probability_buffer_.data());
-      const auto of_classes = [this] {
-        return std::array<float, 3>{probability_buffer_[static_cast<std::size_t>(classes_.fist)],
-                                    probability_buffer_[static_cast<std::size_t>(classes_.pointing)],
-                                    probability_buffer_[static_cast<std::size_t>(classes_.unknown)]};
-      };
-      const auto argmax = [this] {
-        const auto best = std::max_element(probability_buffer_.begin(), probability_buffer_.end());
-        return static_cast<int>(std::distance(probability_buffer_.begin(), best));
-      };
-      out.mlp_probabilities = of_classes();
-      const int mlp_gesture = argmax();
-      if (params_.interlock.enabled) {
-        // The interlock guards onsets only: a motion under way is the filter's
-        // to end (its exit hysteresis), or one loose frame in a long fist would
-        // cut it in two (and two short fists are the home gesture).
-        InterlockVerdict verdict = interlock_verdict(frame, params_.interlock);
-        const Mode engaged = channel.filter.last().mode;
-        verdict.fist = verdict.fist || engaged == Mode::Translation;
-        verdict.pointing = verdict.pointing || engaged == Mode::Rotation;
-        apply_interlock(verdict, classes_.fist, classes_.pointing, classes_.unknown, probability_buffer_);
-      }
-      out.probabilities = of_classes();
-      out.gesture = argmax();
-      out.interlocked = out.gesture != mlp_gesture && mode_for_gesture(mlp_gesture, classes_) != Mode::Fixed;
+      const auto best = std::max_element(probability_buffer_.begin(), probability_buffer_.end());
+      out.gesture = static_cast<int>(std::distance(probability_buffer_.begin(), best));
+      out.probabilities = {probability_buffer_[static_cast<std::size_t>(classes_.fist)],
+                           probability_buffer_[static_cast<std::size_t>(classes_.pointing)],
+                           probability_buffer_[static_cast<std::size_t>(classes_.unknown)]};
     }
     evidence.features = out.features;
     evidence.low_confidence =
@@ -193,8 +174,22 @@ void Pipeline::classify(const HandInput& input, Hand hand, std::int64_t t_ns) {
   evidence.probabilities = out.probabilities;
   // No trustworthy hand: the safe state is fixed, never motion.
   evidence.argmax = out.classified ? mode_for_gesture(out.gesture, classes_) : Mode::Fixed;
-  channel.previous_mode = channel.filter.last().mode;
+  channel.previous_mode = channel.applied_mode;
   out.decision = channel.filter.update(evidence);
+  // The interlock holds an onset the filter makes (a new mode, from fixed or
+  // the other motion) until the fingers show it; a motion under way is the
+  // filter's to end. Holding after the filter's dwell, not vetoing the frames
+  // in it, costs no latency where the fingers agree by the time the dwell is
+  // over, and one loose frame inside a long fist cannot cut it in two.
+  if (params_.interlock.enabled && out.decision.mode != Mode::Fixed && out.decision.mode != channel.applied_mode) {
+    const InterlockVerdict verdict =
+        input.frame != nullptr ? interlock_verdict(*input.frame, params_.interlock) : InterlockVerdict{false, false};
+    if (!(out.decision.mode == Mode::Translation ? verdict.fist : verdict.pointing)) {
+      out.decision.mode = Mode::Fixed;
+      out.interlocked = true;
+    }
+  }
+  channel.applied_mode = out.decision.mode;
 }
 
 std::optional<Hand> Pipeline::arbitrate(double dt_ms) {

@@ -18,14 +18,15 @@
 // no orientations: the check does not share the pose model's inputs' failure
 // modes, and every source has them.
 //
-// What the check vetoes, the pipe treats as unknown: the vetoed class's
-// probability moves to unknown before the gesture filter sees it (the MLP's
-// own figures stay in HandStep::mlp_probabilities). It guards the start of a
-// motion only: while the filter holds a mode, that mode's class is not vetoed,
-// so a loose frame inside a long fist does not end it (the filter's exit
-// hysteresis does that), and cannot split one fist into the two short ones
-// of the home gesture. `handloco eval` counts per frame, every frame as an
-// onset. Thresholds and what the
+// In the pipe (pipeline.hpp) it acts after the gesture filter: an onset the
+// filter makes (a new motion) is held back, the view fixed, until the fingers
+// show that motion; a motion under way is the filter's to end. Holding the
+// onset rather than vetoing the frames before it keeps the filter's dwell
+// running, so the interlock costs latency only where the fingers lag the
+// filter, and a loose frame inside a long fist cannot cut it in two (two short
+// fists are the home gesture). `handloco eval` counts per frame, every frame
+// as an onset: apply_interlock moves a refused class's probability onto
+// unknown. Thresholds and what the
 // interlock costs and saves on every real set: docs/interlock.md.
 
 #include <array>
@@ -39,8 +40,8 @@ namespace handloco {
 struct InterlockParams {
   bool enabled = false;  // PipelineParams{} is the bare pipe; default_config() turns it on
   double fist_min_flexion_deg = 150.0;
-  double pointing_index_max_flexion_deg = 115.0;
-  double pointing_others_min_flexion_deg = 115.0;
+  double pointing_index_max_flexion_deg = 120.0;
+  double pointing_others_min_flexion_deg = 95.0;
 
   // Throws std::invalid_argument unless every threshold is within [0, 360].
   void validate() const;

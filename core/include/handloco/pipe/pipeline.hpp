@@ -1,6 +1,6 @@
 #pragma once
 // The per-frame pipe for one operator:
-//   HandFrame → features → classifier (MLP) → interlock → gesture filter → mode
+//   HandFrame → features → classifier (MLP) → gesture filter → interlock → mode
 //   wrist → One Euro smoothing → locomotion (gain, axes, pivot) → comfort
 //         → collision and tether (only with a map) → view.
 // Beside the pipe, two aids read the same filtered mode: the home gesture
@@ -120,12 +120,10 @@ struct HandStep {
   bool present = false;                  // a frame of this hand came in
   FeatureStatus features = FeatureStatus::HandInactive;
   bool classified = false;               // false: features not Ok; probabilities unset
-  // p_fist, p_pointing, p_unknown after the interlock: what the filter saw.
-  std::array<float, 3> probabilities{};
-  std::array<float, 3> mlp_probabilities{};  // the same, as the MLP gave them
-  int gesture = -1;                      // argmax class index into the model's classes, after the interlock
-  bool interlocked = false;              // the interlock turned the MLP's argmax motion into unknown
-  GestureDecision decision{};            // its gesture filter's output
+  std::array<float, 3> probabilities{};  // p_fist, p_pointing, p_unknown
+  int gesture = -1;                      // argmax class index into the model's classes
+  bool interlocked = false;              // the interlock held back the onset the filter made
+  GestureDecision decision{};            // its gesture filter's output, the interlock's hold applied
 };
 
 struct StepResult {
@@ -134,9 +132,9 @@ struct StepResult {
   Hand hand = Hand::Right;
   FeatureStatus features = FeatureStatus::HandInactive;
   bool classified = false;                 // false: features not Ok; probabilities unset
-  std::array<float, 3> probabilities{};    // p_fist, p_pointing, p_unknown, after the interlock
-  int gesture = -1;                        // argmax class index into the model's classes, after the interlock
-  bool interlocked = false;                // the interlock turned the MLP's argmax motion into unknown
+  std::array<float, 3> probabilities{};    // p_fist, p_pointing, p_unknown
+  int gesture = -1;                        // argmax class index into the model's classes
+  bool interlocked = false;                // the interlock held back the onset the filter made
   Mode raw_mode = Mode::Fixed;             // the argmax rule on this frame (what --no-filter applies)
   FilterState filter_state = FilterState::Idle;
   Mode mode = Mode::Fixed;                 // the mode locomotion applied
@@ -216,7 +214,8 @@ class Pipeline {
  private:
   struct Channel {
     GestureFilter filter;
-    Mode previous_mode = Mode::Fixed;
+    Mode previous_mode = Mode::Fixed;  // the mode applied on the step before
+    Mode applied_mode = Mode::Fixed;   // the filter's mode once the interlock has had its say
   };
   void classify(const HandInput& input, Hand hand, std::int64_t t_ns);
   void drive(Hand hand, const HandFrame* frame, const Pose* head, std::int64_t t_ns, bool arbitrated);

@@ -1,11 +1,12 @@
 // The shipped pipe (the models behind the default config's interlock) on the
 // real hand sets in ../shared, held to the targets
-// (assets/models/README.md: accuracy >= 98.5 % and under 1 % of real still
-// frames starting a motion at the gesture filter's enter probability) where
-// they meet them today, so that CI catches a model or a pipe change that loses
-// what was won. Where a model misses a target today (the position model on the
-// ASL set, the pose model's misses there) the figures are printed, not
-// asserted: issue 13 is open for them. Skipped when ../shared is absent.
+// (accuracy >= 98.5 % and under 1 % of real still frames starting a motion at
+// the gesture filter's enter probability; on ASL issue 13's own: at most
+// 0.5 % of real unknown frames read as motion at argmax) where they meet them
+// today, so that CI catches a model or a pipe change that loses what was won.
+// Where a model misses a target today (accuracy on ASL, the pose model's
+// misses there) the figures are printed, not asserted: issue 13 is open for
+// them. Skipped when ../shared is absent.
 //   ctest --test-dir build/<dir> -R RealDataTargets -V
 
 #include <gtest/gtest.h>
@@ -37,6 +38,7 @@ struct Scores {
   double accuracy = 0.0;
   OperatingPoint point;      // the pipe's: MLP and interlock
   OperatingPoint mlp_point;  // the MLP alone
+  double unknown_as_motion = 0.0;  // the pipe's share of real unknown frames read as fist or pointing at argmax
 };
 
 Scores score(const std::string& model_name, const fs::path& capture) {
@@ -51,15 +53,23 @@ Scores score(const std::string& model_name, const fs::path& capture) {
   s.accuracy = evaluation.report.accuracy;
   s.point = evaluation.operating_point.value();
   s.mlp_point = evaluation.mlp.value().operating_point.value();
-  std::printf("  the MLP alone: false motions %lld, misses %lld; the interlock vetoed %lld frames (%lld still)\n",
-              static_cast<long long>(s.mlp_point.false_motions), static_cast<long long>(s.mlp_point.misses),
-              static_cast<long long>(evaluation.vetoed), static_cast<long long>(evaluation.vetoed_still));
+  const auto unknown = static_cast<std::size_t>(model.class_index("unknown"));
+  const std::vector<std::int64_t>& row = evaluation.report.confusion[unknown];
+  std::int64_t as_motion = 0, total = 0;
+  for (std::size_t c = 0; c < row.size(); ++c) {
+    total += row[c];
+    if (c != unknown) as_motion += row[c];
+  }
+  s.unknown_as_motion = total > 0 ? static_cast<double>(as_motion) / static_cast<double>(total) : 0.0;
   std::printf("%s on %s: %zu frames, accuracy %.2f %%, false motions %lld of %lld (%.2f %%), misses %lld of %lld "
               "(%.2f %%) at %.2f\n",
               model_name.c_str(), capture.filename().string().c_str(), data.frames(), 100.0 * s.accuracy,
               static_cast<long long>(s.point.false_motions), static_cast<long long>(s.point.still_frames),
               100.0 * s.point.false_motion_rate(), static_cast<long long>(s.point.misses),
               static_cast<long long>(s.point.motion_frames), 100.0 * s.point.miss_rate(), s.point.enter_probability);
+  std::printf("  the MLP alone: false motions %lld, misses %lld; the interlock vetoed %lld frames (%lld still)\n",
+              static_cast<long long>(s.mlp_point.false_motions), static_cast<long long>(s.mlp_point.misses),
+              static_cast<long long>(evaluation.vetoed), static_cast<long long>(evaluation.vetoed_still));
   return s;
 }
 
@@ -92,17 +102,20 @@ TEST(RealDataTargets, ThePoseModelRarelyMovesOnRealAslHands) {
   const Scores s = score("gesture-pose.json", asl_capture(true));
   EXPECT_EQ(s.point.still_frames, 5658);
   EXPECT_LT(s.point.false_motion_rate(), kFalseMotionTarget);
-  // Not yet met (issue 13): accuracy (78 % today) and the misses (71 %). Printed above.
+  // Not yet met (issue 13): accuracy (75 % today) and the misses (77 %). Printed above.
 }
 
 TEST(RealDataTargets, ThePositionModelOnRealAslHandsIsReported) {
   HANDLOCO_REQUIRE_SHARED(kAsl);
-  // Neither target is met today (88 % accuracy, 4.2 % false motions: issue 13); the
-  // figures are printed for the log, and the set must at least be read whole.
+  // Accuracy (96 %, target 97 %) and false motions at 0.9 (3, target none) are not
+  // met yet (issue 13): printed for the log; the set must at least be read whole.
   const Scores s = score("gesture-position.json", asl_capture(false));
   EXPECT_EQ(s.point.still_frames + s.point.motion_frames, 8480);
-  // What the interlock wins is held (docs/interlock.md: 235 false motions of
-  // the MLP alone, 177 behind the interlock, and not one miss more).
+  // Issue 13's argmax target, met since its synthesizer coverage (10 of 5,658, 0.18 %):
+  // at most 0.5 % of real unknown frames read as motion.
+  EXPECT_LE(s.unknown_as_motion, 0.005);
+  // What the interlock wins is held (docs/interlock.md: 17 false motions at 0.9
+  // of the MLP alone, 3 behind the interlock, one miss more).
   EXPECT_LT(s.point.false_motions, s.mlp_point.false_motions * 8 / 10);
   EXPECT_LE(s.point.misses, s.mlp_point.misses + s.point.motion_frames / 100);
 }

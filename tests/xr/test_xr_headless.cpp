@@ -107,8 +107,11 @@ TEST(XrHeadless, AGivenCloudIsTheCollisionMapAsInReplay) {
   expect_validated_clean(r);
   EXPECT_NE(r.out.find("xr: map "), std::string::npos) << r.out;
   const fs::path trajectory = work_dir() / "collision/out/trajectory.csv";
-  // The eye (0.25 m about the head) stays out of the wall; the view's origin is near the head.
-  EXPECT_GT(most_forward_z(trajectory), handloco::test::kWallZ + 0.15);
+  // The eye (0.25 m about the head) stays out of the wall: its distance is held exactly by
+  // CollisionPipe.DemoWithFiveTimesTheGainStopsInFrontOfTheWallAndPassesItWithoutTheMap. The
+  // view's origin, checked here, sits off the eye by the head's offset turned with the view (the
+  // demo's turn moved it 0.13 m nearer the wall than the eye in this run), so the bound is 0.1 m.
+  EXPECT_GT(most_forward_z(trajectory), handloco::test::kWallZ + 0.1);
   const fs::path reference = replay("collision", kDemo, walled);
   expect_same_trajectory(trajectory, reference, 1'000'000'000);
   // Both count the demo's stop at the wall as a collision, the same ones.

@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "handloco/hand/finger_chains.hpp"
+
 namespace handloco {
 
 namespace {
@@ -113,14 +115,7 @@ void write_bone(float* out, std::size_t bone, const Eigen::Vector3f& p, const Ei
 constexpr float kMinBoneLength = 0.001f;  // m
 
 bool has_collapsed_bone(const HandFrame& frame) {
-  constexpr std::array<std::array<Joint, 4>, 5> kChains = {{
-      {Joint::ThumbMetacarpal, Joint::ThumbProximal, Joint::ThumbDistal, Joint::ThumbTip},
-      {Joint::IndexProximal, Joint::IndexIntermediate, Joint::IndexDistal, Joint::IndexTip},
-      {Joint::MiddleProximal, Joint::MiddleIntermediate, Joint::MiddleDistal, Joint::MiddleTip},
-      {Joint::RingProximal, Joint::RingIntermediate, Joint::RingDistal, Joint::RingTip},
-      {Joint::LittleProximal, Joint::LittleIntermediate, Joint::LittleDistal, Joint::LittleTip},
-  }};
-  for (const auto& chain : kChains) {
+  for (const auto& chain : kFingerChains) {
     Eigen::Vector3f previous = frame[Joint::Wrist].position;
     for (Joint j : chain) {
       const Eigen::Vector3f& p = frame[j].position;

@@ -8,18 +8,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "handloco/hand/finger_chains.hpp"
+
 namespace handloco {
 
 namespace {
 
 constexpr double kDegreesPerRadian = 57.29577951308232;
-
-constexpr std::array<std::array<Joint, 4>, 4> kChains = {{
-    {Joint::IndexProximal, Joint::IndexIntermediate, Joint::IndexDistal, Joint::IndexTip},
-    {Joint::MiddleProximal, Joint::MiddleIntermediate, Joint::MiddleDistal, Joint::MiddleTip},
-    {Joint::RingProximal, Joint::RingIntermediate, Joint::RingDistal, Joint::RingTip},
-    {Joint::LittleProximal, Joint::LittleIntermediate, Joint::LittleDistal, Joint::LittleTip},
-}};
 
 void check_threshold(double value, const char* name) {
   if (!std::isfinite(value) || value < 0.0 || value > 360.0) {
@@ -40,12 +35,13 @@ std::optional<std::array<float, 4>> long_finger_flexion(const HandFrame& frame) 
   const JointPose& wrist = frame[Joint::Wrist];
   if (!wrist.position_valid()) return std::nullopt;
   std::array<float, 4> flexion{};
-  for (std::size_t finger = 0; finger < kChains.size(); ++finger) {
+  for (std::size_t finger = 0; finger < flexion.size(); ++finger) {
+    const std::array<Joint, 4>& chain = kFingerChains[finger + 1];  // the long fingers, past the thumb
     Eigen::Vector3d previous = Eigen::Vector3d::Zero();
     Eigen::Vector3d from = wrist.position.cast<double>();
     double total = 0.0;
-    for (std::size_t k = 0; k < kChains[finger].size(); ++k) {
-      const JointPose& joint = frame[kChains[finger][k]];
+    for (std::size_t k = 0; k < chain.size(); ++k) {
+      const JointPose& joint = frame[chain[k]];
       if (!joint.position_valid()) return std::nullopt;
       const Eigen::Vector3d to = joint.position.cast<double>();
       const Eigen::Vector3d segment = to - from;

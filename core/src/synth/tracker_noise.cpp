@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "handloco/hand/finger_chains.hpp"
 #include "handloco/synth/random.hpp"
 
 namespace handloco::synth {
@@ -29,14 +30,7 @@ void TrackerNoiseState::add_depth_noise(HandFrame& frame, Rng& rng) const {
   for (JointPose& joint : frame.joints) {
     joint.position.z() += static_cast<float>(rng.normal(0.0, noise_.depth_joint_sd_m));
   }
-  constexpr std::array<std::array<Joint, 4>, 5> kChains = {{
-      {Joint::ThumbMetacarpal, Joint::ThumbProximal, Joint::ThumbDistal, Joint::ThumbTip},
-      {Joint::IndexProximal, Joint::IndexIntermediate, Joint::IndexDistal, Joint::IndexTip},
-      {Joint::MiddleProximal, Joint::MiddleIntermediate, Joint::MiddleDistal, Joint::MiddleTip},
-      {Joint::RingProximal, Joint::RingIntermediate, Joint::RingDistal, Joint::RingTip},
-      {Joint::LittleProximal, Joint::LittleIntermediate, Joint::LittleDistal, Joint::LittleTip},
-  }};
-  for (const auto& chain : kChains) {
+  for (const auto& chain : kFingerChains) {
     const double offset = rng.normal(0.0, noise_.depth_finger_sd_m);
     for (std::size_t k = 1; k < chain.size(); ++k) {
       frame[chain[k]].position.z() += static_cast<float>(offset * static_cast<double>(k) / 3.0);

@@ -2,9 +2,9 @@
 // confusion matrix on labelled capture files; what it does at the gesture
 // filter's enter probability (false motions, misses); how well its
 // probabilities are calibrated (ECE, reliability diagram). The figures are
-// those of the pipe's decision: the MLP and the safeguard in front of the
-// gesture filter (the interlock by default, as in default_config()); the MLP's
-// own figures are printed beside them.
+// those of the pipe's decision: the MLP and the safeguard that checks its
+// motions (the interlock by default, as in default_config()); the MLP's own
+// figures are printed beside them.
 
 #include <cstdio>
 #include <iostream>
@@ -55,10 +55,7 @@ std::string percent_of(double fraction) {
 }
 
 std::string percent(std::int64_t part, std::int64_t whole) {
-  if (whole == 0) return "-";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.2f %%", 100.0 * static_cast<double>(part) / static_cast<double>(whole));
-  return buffer;
+  return whole == 0 ? "-" : percent_of(static_cast<double>(part) / static_cast<double>(whole));
 }
 
 void write_plot(const RgbImage& image, const std::filesystem::path& path) {
@@ -199,7 +196,7 @@ void add_eval_command(CLI::App& app, Action& action) {
                   "(default: the defaults)")
       ->option_text("FILE");
   cmd->add_option("--safeguard", o->safeguard,
-                  "what stands between the MLP and the filter: interlock (finger states, the default config's), "
+                  "what checks the MLP's motions before they start: interlock (finger states, the default config's), "
                   "ood-gate (distance to the training data, needs --ood-reference) or none")
       ->check(CLI::IsMember({"interlock", "ood-gate", "none"}));
   add_path_option(cmd, "--ood-reference", o->ood_reference,

@@ -37,9 +37,6 @@ class FiguresCounter {
 };
 
 InterlockVerdict verdict_of(const LabelledDataset& data, std::size_t frame, const InterlockParams& params) {
-  if (data.finger_flexion.cols() != static_cast<Eigen::Index>(data.frames())) {
-    throw std::invalid_argument("evaluate_model: the data set carries no finger flexion for the interlock");
-  }
   std::array<float, 4> flexion{};
   for (std::size_t f = 0; f < 4; ++f) {
     flexion[f] = data.finger_flexion(static_cast<Eigen::Index>(f), static_cast<Eigen::Index>(frame));
@@ -60,6 +57,9 @@ ModelEvaluation evaluate_model(const GestureModel& model, const LabelledDataset&
   if (safeguard.interlock && safeguard.ood_gate) throw std::invalid_argument("evaluate_model: one safeguard at a time");
   if (guarded && (fist < 0 || pointing < 0 || unknown < 0)) {
     throw std::invalid_argument("evaluate_model: a safeguard needs the fist, pointing and unknown classes");
+  }
+  if (safeguard.interlock && data.finger_flexion.cols() != static_cast<Eigen::Index>(data.frames())) {
+    throw std::invalid_argument("evaluate_model: the data set carries no finger flexion for the interlock");
   }
   const auto is_motion = [&](int c) { return c == fist || c == pointing; };
   FiguresCounter pipe(model, fist, pointing, enter_probability);

@@ -139,6 +139,10 @@ FingerAngles hanging(Finger f, Rng& rng) {
   const FingerAngles base{62.0f, real(QuestPose::Flat, f).mcp_abduction, 35.0f, 22.0f};
   return around(base, {-15.0f, 15.0f, -15.0f, 20.0f}, rng);
 }
+// A pointing hand's index, around the real point's.
+FingerAngles pointing_index(Rng& rng) {
+  return around(quest_pose_angles(QuestPose::Point).finger(Finger::Index), {-15, 15, -10, 14}, rng);
+}
 FingerAngles random_finger(Rng& rng) {
   FingerAngles f;
   f.mcp_flexion = rng.uniformf(-15.0f, 90.0f);
@@ -385,8 +389,12 @@ HandPose draw(Family family, Rng& rng) {
     case Family::FistLoose: {
       for (Finger f : kLongFingers) p.finger(f) = curled(f, rng, Curl::Looser);
       const std::array<double, 4> w = {0.3, 0.3, 0.2, 0.2};
-      const std::size_t thumb = rng.weighted(w);
-      p.thumb = thumb == 0 ? thumb_over(rng) : (thumb == 1 ? thumb_beside(rng) : (thumb == 2 ? thumb_under(rng) : thumb_tucked_in(rng)));
+      switch (rng.weighted(w)) {
+        case 0: p.thumb = thumb_over(rng); break;
+        case 1: p.thumb = thumb_beside(rng); break;
+        case 2: p.thumb = thumb_under(rng); break;
+        default: p.thumb = thumb_tucked_in(rng); break;
+      }
       break;
     }
     case Family::FistThumbUnder:
@@ -394,13 +402,13 @@ HandPose draw(Family family, Rng& rng) {
       p.thumb = thumb_under(rng);
       break;
     case Family::PointingD: {
-      p.finger(Finger::Index) = around(quest_pose_angles(QuestPose::Point).finger(Finger::Index), {-15, 15, -10, 14}, rng);
+      p.finger(Finger::Index) = pointing_index(rng);
       for (Finger f : {Finger::Middle, Finger::Ring, Finger::Little}) p.finger(f) = resting_on_thumb(f, rng);
       p.thumb = thumb_on_middle(rng);
       break;
     }
     case Family::PointingLoose: {
-      p.finger(Finger::Index) = around(quest_pose_angles(QuestPose::Point).finger(Finger::Index), {-15, 15, -10, 14}, rng);
+      p.finger(Finger::Index) = pointing_index(rng);
       for (Finger f : {Finger::Middle, Finger::Ring, Finger::Little}) p.finger(f) = loosely_curled(f, rng);
       p.thumb = rng.chance(0.5) ? thumb_out(rng) : thumb_over_fingers(rng);
       break;

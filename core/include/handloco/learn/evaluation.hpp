@@ -28,8 +28,8 @@ struct DecisionFigures {
   Calibration calibration;
 };
 
-// What stands between the MLP and the gesture filter: nothing, the interlock,
-// or the out-of-distribution gate (at most one).
+// What checks the MLP's motions before they start: nothing, the interlock, or
+// the out-of-distribution gate (at most one).
 struct Safeguard {
   std::optional<InterlockParams> interlock;
   const OodGate* ood_gate = nullptr;

@@ -1,7 +1,7 @@
 #pragma once
-// The interlock: a second, interpretable opinion between the classifier and
-// the gesture filter. A motion may start only when the MLP and a finger-state
-// check read from the joints' positions agree:
+// The interlock: a second, interpretable opinion on the classifier's motions.
+// A motion may start only when the MLP (through the gesture filter) and a
+// finger-state check read from the joints' positions agree:
 //
 //   fist     : every long finger curled: its flexion >= fist_min_flexion_deg
 //              (the thumb is ignored: over, beside or tucked in are all fists)

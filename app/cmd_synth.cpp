@@ -13,6 +13,7 @@
 #include "command.hpp"
 #include "handloco/io/atomic_file.hpp"
 #include "handloco/synth/demo.hpp"
+#include "handloco/synth/derived_orientations.hpp"
 #include "handloco/synth/frames.hpp"
 #include "handloco/synth/sequence.hpp"
 #include "path_option.hpp"
@@ -32,6 +33,8 @@ struct SynthFlags {
   std::string families;
   bool no_noise = false;
   double depth_noise_m = 0.0;
+  double depth_compression = 0.0;
+  bool derive_orientations = false;
   std::filesystem::path events;
 };
 
@@ -83,6 +86,7 @@ int run(const SynthFlags& f) {
   // One camera's depth: a finger's collapse (its tip) is the larger share, each joint a third of it.
   noise.depth_finger_sd_m = static_cast<float>(f.depth_noise_m);
   noise.depth_joint_sd_m = static_cast<float>(f.depth_noise_m / 3.0);
+  noise.depth_compression = static_cast<float>(f.depth_compression);
   std::ostringstream rate;
   rate << f.rate_hz;
   std::vector<std::pair<std::string, std::string>> settings = {
@@ -94,6 +98,21 @@ int run(const SynthFlags& f) {
     depth << f.depth_noise_m;
     settings.emplace_back("depth_noise_m", depth.str());
   }
+  if (f.depth_compression > 0.0) {
+    std::ostringstream compression;
+    compression << f.depth_compression;
+    settings.emplace_back("depth_compression", compression.str());
+  }
+  if (f.derive_orientations) settings.emplace_back("orientations", "derived from 21 joint positions");
+  // What a position-only source and the converter make of each hand, after the tracker's noise.
+  const auto as_delivered = [&f](const synth::RowSink& sink) -> synth::RowSink {
+    if (!f.derive_orientations) return sink;
+    return [&sink](const CaptureRow& row, std::optional<synth::Family> family) {
+      CaptureRow converted = row;
+      derive_as_position_only(converted.frame);
+      sink(converted, family);
+    };
+  };
 
   synth::CaptureCounts counts;
   std::optional<synth::Sequence> sequence;
@@ -109,7 +128,7 @@ int run(const SynthFlags& f) {
     settings.emplace_back("mode", "frames");
     settings.emplace_back("families", f.families.empty() ? "all" : f.families);
     counts = synth::write_synth_capture(f.out, synth::synth_metadata("handloco synth: independent frames", settings),
-                                [&](const synth::RowSink& sink) { synthesize_frames(o, sink); });
+                                [&](const synth::RowSink& sink) { synthesize_frames(o, as_delivered(sink)); });
   } else {
     if (f.demo) {
       sequence = synth::demo_sequence(f.rate_hz);
@@ -133,7 +152,7 @@ int run(const SynthFlags& f) {
     const synth::TrackerNoise render_noise = noise;
     counts = synth::write_synth_capture(f.out, synth::synth_metadata(sequence->description, settings),
                                 [&](const synth::RowSink& sink) {
-                                  synth::render_sequence(*sequence, render_noise, noise_seed, sink);
+                                  synth::render_sequence(*sequence, render_noise, noise_seed, as_delivered(sink));
                                 });
     if (!f.events.empty()) write_file_atomically(f.events, synth::events_csv(*sequence));
   }
@@ -145,6 +164,7 @@ int run(const SynthFlags& f) {
     first = false;
   }
   std::cout << ") -> " << f.out.string();
+  if (f.derive_orientations) std::cout << " (orientations, palm and metacarpals derived from 21 positions)";
   if (sequence && !f.events.empty()) std::cout << ", events -> " << f.events.string();
   std::cout << '\n';
   return kExitOk;
@@ -199,6 +219,15 @@ void add_synth_command(CLI::App& app, Action& action) {
                   "this standard deviation (metres), its joints in proportion, every joint by a third of it more")
       ->check(CLI::Range(0.0, 0.1))
       ->option_text("METRES (default: 0, none)");
+  cmd->add_option("--depth-compression", flags->depth_compression,
+                  "depth compression along stage Z, as a single camera's network can underestimate depth: each "
+                  "frame, every joint's offset from the wrist along Z is scaled by a factor drawn from [1 - F, 1]")
+      ->check(CLI::Range(0.0, 0.9))
+      ->option_text("F (default: 0, none)");
+  cmd->add_flag("--derive-orientations", flags->derive_orientations,
+                "write each hand as a position-only source (MediaPipe) and `import --derive-orientations` give it: "
+                "the 21 joints such a source has keep their positions, the palm, the finger metacarpals and every "
+                "orientation are derived from them (docs/importers.md)");
   add_path_option(cmd, "--events", flags->events,
                   "--sequence/--demo: also write the segments' exact times (onsets) and dropouts as CSV")
       ->option_text("FILE");

@@ -285,8 +285,19 @@ cli_case(synth_sequence_events EXIT 0 STDOUT "synth: .*rows"
   ARGS synth --sequence 5 --seed 4 --rate 72 --events <out>/synth-seq.events.csv --out <out>/synth-seq.capture.csv)
 cli_case(synth_needs_one_kind EXIT 2 STDERR "--frames|--sequence|--demo" ARGS synth --out <out>/synth-none.csv)
 cli_case(synth_depth_noise_out_of_range EXIT 2 STDERR "--depth-noise" ARGS synth --frames 10 --depth-noise 0.5 --out <out>/synth-depth.csv)
+cli_case(synth_depth_compression_out_of_range EXIT 2 STDERR "--depth-compression"
+  ARGS synth --frames 10 --depth-compression 1 --out <out>/synth-depth.csv)
 cli_case(synth_depth_noise EXIT 0 STDOUT "synth: 20 rows" FILES <out>/synth-depth.csv
   ARGS synth --frames 10 --depth-noise 0.01 --out <out>/synth-depth.csv)
+# --derive-orientations (derive_as_position_only, tests/core/test_derived_orientations.cpp):
+# the pose model reads every frame of it (the derived orientations are valid)
+cli_case(synth_derive_orientations EXIT 0 STDOUT "synth: 40 rows .* \\(orientations, palm and metacarpals derived" FILES <out>/synth-derived.csv
+  ARGS synth --frames 20 --depth-noise 0.01 --depth-compression 0.5 --derive-orientations --out <out>/synth-derived.csv)
+handloco_test_output(synth_derived cli.synth_derive_orientations)
+set_tests_properties(cli.synth_derive_orientations PROPERTIES FIXTURES_SETUP cli_synth_derived)
+cli_case(eval_reads_derived_synth EXIT 0 STDOUT "feature set paper168\\) on [0-9]+ frames .*0 unlabelled, 0 unusable"
+  ARGS eval --model ${PROJECT_SOURCE_DIR}/assets/models/gesture-pose.json --data ${synth_derived}/synth-derived.csv)
+set_tests_properties(cli.eval_reads_derived_synth PROPERTIES FIXTURES_REQUIRED cli_synth_derived)
 cli_case(synth_two_kinds EXIT 2 STDERR "excludes" ARGS synth --frames 10 --demo --out <out>/synth-two.csv)
 cli_case(synth_unknown_family EXIT 2 STDERR "juggling" ARGS synth --frames 10 --families juggling --out <out>/synth-f.csv)
 cli_case(synth_bad_rate EXIT 2 STDERR "--rate" ARGS synth --frames 10 --rate -5 --out <out>/synth-r.csv)

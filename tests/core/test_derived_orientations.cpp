@@ -134,6 +134,44 @@ TEST(DerivedOrientations, WhatItCannotTakeIsLeftAsItWas) {
   EXPECT_EQ(derive_orientations(inactive), DeriveStatus::HandInactive);
 }
 
+TEST(DerivedOrientations, AFullHandAsAPositionOnlySourceDeliversIt) {
+  // derive_as_position_only on a full (Quest-like) hand gives what a position-only
+  // source of the same 21 positions gives after the converter: every orientation,
+  // the palm and the metacarpals from those positions, not the full hand's own.
+  const synth::HandPose& pose = synth::quest_pose_angles(synth::QuestPose::Fist);
+  for (Hand hand : {Hand::Right, Hand::Left}) {
+    const HandFrame full = placed(pose, hand);
+    HandFrame from_source = positions_only(full);
+    ASSERT_EQ(derive_orientations(from_source), DeriveStatus::Derived);
+    HandFrame converted = full;
+    // a palm 1 cm off: it must not survive (equal to from_source below, where it is placed)
+    converted[Joint::Palm].position += Eigen::Vector3f(0.01f, 0.0f, 0.0f);
+    ASSERT_EQ(derive_as_position_only(converted), DeriveStatus::Derived);
+    for (std::size_t i = 0; i < kJointCount; ++i) {
+      EXPECT_EQ(converted.joints[i].position, from_source.joints[i].position) << kJointNames[i];
+      EXPECT_EQ(converted.joints[i].orientation.coeffs(), from_source.joints[i].orientation.coeffs())
+          << kJointNames[i];
+      EXPECT_EQ(converted.joints[i].flags, location_flags::kAll) << kJointNames[i];
+    }
+  }
+}
+
+TEST(DerivedOrientations, APositionOnlyHandItCannotConvertHasNoOrientations) {
+  HandFrame frame = placed(synth::HandPose{}, Hand::Right);
+  frame[Joint::MiddleTip].flags = 0;  // the tracker lost a fingertip
+  EXPECT_EQ(derive_as_position_only(frame), DeriveStatus::MissingJoints);
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    EXPECT_FALSE(frame.joints[i].orientation_valid()) << kJointNames[i];
+    EXPECT_EQ(frame.joints[i].position_valid(),
+              derive_orientations_reads(static_cast<Joint>(i)) && static_cast<Joint>(i) != Joint::MiddleTip)
+        << kJointNames[i];
+  }
+  // so the pose model's features cannot read it, as from a real position-only source
+  const FeatureExtractor paper168("paper168");
+  std::vector<float> features(paper168.width());
+  EXPECT_EQ(paper168.extract(frame, features.data()), FeatureStatus::MissingJoints);
+}
+
 // The real Quest poses: 7 poses x 2 hands, each with the tracker's own
 // orientations. The flat pose's positions helped calibrate the reference hand
 // whose twists the conversion uses, so its rows are not a hold-out; the six

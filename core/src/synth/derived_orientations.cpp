@@ -154,4 +154,19 @@ DeriveStatus derive_orientations(HandFrame& frame) {
   return DeriveStatus::Derived;
 }
 
+DeriveStatus derive_as_position_only(HandFrame& frame) {
+  if (!frame.active) return DeriveStatus::HandInactive;
+  constexpr std::uint32_t kOrientationFlags = location_flags::kOrientationValid | location_flags::kOrientationTracked;
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    JointPose& joint = frame.joints[i];
+    if (derive_orientations_reads(static_cast<Joint>(i))) {
+      joint.flags &= ~kOrientationFlags;
+      joint.orientation = Quat::Identity();
+    } else {
+      joint = JointPose{};
+    }
+  }
+  return derive_orientations(frame);
+}
+
 }  // namespace handloco

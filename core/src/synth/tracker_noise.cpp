@@ -38,6 +38,12 @@ void TrackerNoiseState::add_depth_noise(HandFrame& frame, Rng& rng) const {
   }
 }
 
+void TrackerNoiseState::compress_depth(HandFrame& frame, Rng& rng) const {
+  const float scale = static_cast<float>(rng.uniform(1.0 - noise_.depth_compression, 1.0));
+  const float wrist_z = frame[Joint::Wrist].position.z();
+  for (JointPose& joint : frame.joints) joint.position.z() = wrist_z + scale * (joint.position.z() - wrist_z);
+}
+
 void TrackerNoiseState::advance(double dt_s, Rng& rng) {
   // Ornstein-Uhlenbeck step with unit variance: x' = a x + sqrt(1 - a^2) n.
   double a = 0.0;
@@ -68,6 +74,8 @@ void TrackerNoiseState::apply(HandFrame& frame, double dt_s, Rng& rng) {
     joint.orientation = (turn * joint.orientation * small_rotation(jo * s[3], jo * s[4], jo * s[5])).normalized();
   }
 
+  // Drawn only when on, so that captures without them keep their draws.
+  if (noise_.depth_compression > 0.0f) compress_depth(frame, rng);
   if (noise_.depth_joint_sd_m > 0.0f || noise_.depth_finger_sd_m > 0.0f) add_depth_noise(frame, rng);
 
   if (rng.chance(noise_.untracked_joints_rate)) {

@@ -47,4 +47,14 @@ bool derive_orientations_reads(Joint joint);
 // the frame as it was. Given positions are never changed.
 DeriveStatus derive_orientations(HandFrame& frame);
 
+// A full hand as a position-only source and the converter would deliver it:
+// only the 21 joints derive_orientations_reads keep their positions (radii
+// too); the palm and the four finger metacarpals lose theirs and every
+// orientation is dropped, then derive_orientations fills them in. Why: a pose
+// model trained on such synthetic hands learns what the converter makes of a
+// hand, not only what a Quest reports (`handloco synth --derive-orientations`).
+// Anything but Derived leaves the stripped hand: positions of the 21 joints,
+// no orientations, so a pose model cannot read it, as from a real source.
+DeriveStatus derive_as_position_only(HandFrame& frame);
+
 }  // namespace handloco

@@ -28,6 +28,12 @@ struct TrackerNoise {
   // whole at its tip, as a finger pointing at the camera collapses in depth.
   float depth_joint_sd_m = 0.0f;
   float depth_finger_sd_m = 0.0f;
+  // Depth compression, for the same sources: a single camera's network can
+  // underestimate how far a joint lies in front of or behind the wrist (a fist's
+  // fingers "intersecting with the palm", google-ai-edge/mediapipe#2845). Each
+  // frame, every joint's offset from the wrist along stage Z is scaled by a
+  // factor drawn uniformly from [1 - depth_compression, 1]; 0 (the default) is off.
+  float depth_compression = 0.0f;
   // Sequences: how long the jitter persists (first-order low pass, so that
   // consecutive frames are correlated as a tracker's smoothing makes them);
   // 0 gives white noise.
@@ -66,6 +72,7 @@ class TrackerNoiseState {
 
  private:
   void add_depth_noise(HandFrame& frame, Rng& rng) const;
+  void compress_depth(HandFrame& frame, Rng& rng) const;
   // One low-passed standard normal per value: hand (6), then 6 per joint.
   static constexpr std::size_t kValues = 6 + 6 * kJointCount;
   void advance(double dt_s, Rng& rng);

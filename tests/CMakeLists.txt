@@ -28,7 +28,7 @@ set(core_tests
   locomotion_properties plot trajectory_plot gesture_metrics metrics trainer                   # replay, learn
   operating_point calibration real_data_targets safeguards interlock                            # learn: eval's figures
   replay_metrics                                                                               # replay: summary.json
-  synth_calibration synth_kinematics synth_gestures synth_sequence synth_features synth_realism synth_depth_noise  # synth
+  synth_calibration synth_kinematics synth_gestures synth_sequence synth_features synth_realism synth_realism_asl synth_depth_noise  # synth
   derived_orientations)                                                                        # synth: positions -> orientations
 foreach(name IN LISTS core_tests)
   handloco_test(test_${name} core/test_${name}.cpp)

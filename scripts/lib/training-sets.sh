@@ -1,0 +1,31 @@
+# The shipped models' synthetic training sets, in one place: sourced by
+# scripts/train-models, scripts/seed-spread and scripts/real-data-protocols.
+#
+#   synthesize_training_sets HANDLOCO   writes train-*.capture.csv into the current folder
+#   training_sets MODEL                 prints the files MODEL (pose | position) trains on
+
+synthesize_training_sets() {
+  local handloco=$1
+  # Every family of the default mix (hard negatives drawn twice as often).
+  "$handloco" synth --frames 10000 --seed 21 --out train-all.capture.csv
+  "$handloco" synth --frames 5000 --seed 22 --families hard-negatives,pointing,fist --out train-hard.capture.csv
+  # One camera's depth (MediaPipe): fingertips moved by 1 cm (sd) along the camera axis.
+  "$handloco" synth --frames 5000 --seed 23 --depth-noise 0.01 --out train-depth.capture.csv
+  # The same kind of hands as a position-only source and the converter deliver them
+  # (orientations, palm and metacarpals derived from 21 positions), so the pose
+  # model learns what it reads from MediaPipe as well as what a Quest reports.
+  "$handloco" synth --frames 5000 --seed 24 --depth-noise 0.01 --derive-orientations --out train-derived.capture.csv
+  # And again with the depth compressed toward the wrist (by a factor from [0.5, 1]), as
+  # some MediaPipe models underestimate depth (a fist's fingers in its palm;
+  # docs/synthesizer.md).
+  "$handloco" synth --frames 5000 --seed 25 --depth-noise 0.01 --depth-compression 0.5 --derive-orientations \
+    --out train-derived-compressed.capture.csv
+}
+
+training_sets() {
+  local sets="train-all.capture.csv train-hard.capture.csv train-depth.capture.csv"
+  # The position model reads only the 21 positions, which the derived set leaves
+  # as drawn: to it that set would be a second depth-noise set, so it is left out.
+  [[ $1 == pose ]] && sets+=" train-derived.capture.csv train-derived-compressed.capture.csv"
+  echo "$sets"
+}

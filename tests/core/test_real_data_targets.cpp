@@ -1,12 +1,13 @@
 // The shipped pipe (the models behind the default config's interlock) on the
 // real hand sets in ../shared, held to the targets
 // (accuracy >= 98.5 % and under 1 % of real still frames starting a motion at
-// the gesture filter's enter probability; on ASL issue 13's own: at most
-// 0.5 % of real unknown frames read as motion at argmax) where they meet them
+// the gesture filter's enter probability; on ASL issue 13's own: accuracy
+// >= 97 % and at most 0.5 % of real unknown frames read as motion at argmax)
+// where they meet them
 // today, so that CI catches a model or a pipe change that loses what was won.
-// Where a model misses a target today (accuracy on ASL, the pose model's
-// misses there) the figures are printed, not asserted: issue 13 is open for
-// them. Skipped when ../shared is absent.
+// Where a model misses a target today (the position model's accuracy on ASL,
+// false motions at 0.9 on ASL, letters under 90 %) the figures are printed,
+// not asserted: issue 13 is open for them. Skipped when ../shared is absent.
 //   ctest --test-dir build/<dir> -R RealDataTargets -V
 
 #include <gtest/gtest.h>
@@ -32,6 +33,7 @@ namespace fs = std::filesystem;
 
 constexpr double kAccuracyTarget = 0.985;
 constexpr double kFalseMotionTarget = 0.01;
+constexpr double kAslAccuracyTarget = 0.97;  // issue 13's, on the real ASL set
 constexpr const char* kAsl = "data/hands/mediapipe_asl_graudt/asl_landmarks_all.csv";
 
 struct Scores {
@@ -97,12 +99,19 @@ TEST(RealDataTargets, BothModelsOnTheRealQuestPoses) {
   }
 }
 
-TEST(RealDataTargets, ThePoseModelRarelyMovesOnRealAslHands) {
+TEST(RealDataTargets, ThePoseModelOnRealAslHandsThroughTheConverter) {
   HANDLOCO_REQUIRE_SHARED(kAsl);
   const Scores s = score("gesture-pose.json", asl_capture(true));
   EXPECT_EQ(s.point.still_frames, 5658);
+  // Issue 13's targets this model meets since it trains on synthetic hands as the
+  // converter delivers them (scripts/lib/training-sets.sh): accuracy >= 97 %
+  // (97.23 %) and at most 0.5 % of real unknown frames read as motion at argmax
+  // (6 of 5,658, 0.11 %).
+  EXPECT_GE(s.accuracy, kAslAccuracyTarget);
+  EXPECT_LE(s.unknown_as_motion, 0.005);
   EXPECT_LT(s.point.false_motion_rate(), kFalseMotionTarget);
-  // Not yet met (issue 13): accuracy (75 % today) and the misses (77 %). Printed above.
+  // Not yet met (issue 13): none at 0.9 (2 of 5,658) and every letter >= 90 %
+  // (Z 182 of 403 at 0.9). Printed above.
 }
 
 TEST(RealDataTargets, ThePositionModelOnRealAslHandsIsReported) {

@@ -97,14 +97,21 @@ std::vector<PositionOnlyShape> draws(Family family) {
   return out;
 }
 
+// The draw nearest a real frame (mean joint distance).
+const PositionOnlyShape& nearest_draw(const std::vector<PositionOnlyShape>& drawn, const PositionOnlyShape& real) {
+  const PositionOnlyShape* best = &drawn.front();
+  float best_mm = shape_mean_distance_mm(*best, real);
+  for (const PositionOnlyShape& d : drawn) {
+    const float mm = shape_mean_distance_mm(d, real);
+    if (mm < best_mm) best = &d, best_mm = mm;
+  }
+  return *best;
+}
+
 // The median over a letter's frames of the nearest draw's mean distance (mm).
 float median_nearest(const std::vector<PositionOnlyShape>& drawn, const std::vector<PositionOnlyShape>& real) {
   std::vector<float> nearest;
-  for (const PositionOnlyShape& r : real) {
-    float best = 1e9f;
-    for (const PositionOnlyShape& d : drawn) best = std::min(best, shape_mean_distance_mm(d, r));
-    nearest.push_back(best);
-  }
+  for (const PositionOnlyShape& r : real) nearest.push_back(shape_mean_distance_mm(nearest_draw(drawn, r), r));
   std::nth_element(nearest.begin(), nearest.begin() + static_cast<std::ptrdiff_t>(nearest.size() / 2), nearest.end());
   return nearest[nearest.size() / 2];
 }
@@ -167,11 +174,7 @@ TEST(SynthRealismAsl, RealFistsMiddleJointsSitTowardTheBackOfTheHand) {
       const auto k = static_cast<std::size_t>(std::find(joints.begin(), joints.end(), j) - joints.begin());
       Eigen::Vector3f sum = Eigen::Vector3f::Zero();
       for (const PositionOnlyShape& real : letters.at(letter)) {
-        const PositionOnlyShape* nearest = &drawn.front();
-        for (const PositionOnlyShape& d : drawn) {
-          if (shape_mean_distance_mm(d, real) < shape_mean_distance_mm(*nearest, real)) nearest = &d;
-        }
-        sum += 1000.0f * (real.positions[k] - nearest->positions[k]);
+        sum += 1000.0f * (real.positions[k] - nearest_draw(drawn, real).positions[k]);
       }
       const Eigen::Vector3f mean = sum / static_cast<float>(letters.at(letter).size());
       std::printf(" %s (%.0f, %.0f, %.0f)", joint_name(j).data(), static_cast<double>(mean.x()),

@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # The shipped models' synthetic training sets, in one place: sourced by
 # scripts/train-models, scripts/seed-spread and scripts/real-data-protocols.
 #

@@ -17,6 +17,7 @@
 #include "bench_data.hpp"
 #include "handloco/io/capture_reader.hpp"
 #include "handloco/pipe/features.hpp"
+#include "handloco/pipe/interlock.hpp"
 #include "handloco/pipe/model_file.hpp"
 #include "handloco/learn/trainer.hpp"
 
@@ -88,6 +89,23 @@ void BM_FeatureExtraction(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_FeatureExtraction);
+
+// The interlock's finger-state check on one raw frame (16 atan2 for the four long
+// fingers' flexion, then the thresholds): what an onset costs beside the model
+// (BM_FeaturesAndInference, the same frames, is the baseline in the same run).
+void BM_InterlockVerdict(benchmark::State& state) {
+  const BenchData& b = bench_data();
+  InterlockParams params;
+  params.enabled = true;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(interlock_verdict(b.frames[i], params));
+    i = i + 1 == b.frames.size() ? 0 : i + 1;
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_InterlockVerdict);
 
 // GestureModel::predict alone (normalise + Mlp::forward), the part PyTorch's forward compares with.
 void BM_Inference(benchmark::State& state) {

@@ -87,22 +87,18 @@ int run(const SynthFlags& f) {
   noise.depth_finger_sd_m = static_cast<float>(f.depth_noise_m);
   noise.depth_joint_sd_m = static_cast<float>(f.depth_noise_m / 3.0);
   noise.depth_compression = static_cast<float>(f.depth_compression);
-  std::ostringstream rate;
-  rate << f.rate_hz;
+  // A setting as the metadata line writes it (the shortest decimal that reads back).
+  const auto text = [](double value) {
+    std::ostringstream out;
+    out << value;
+    return out.str();
+  };
   std::vector<std::pair<std::string, std::string>> settings = {
       {"seed", std::to_string(f.demo ? synth::kDemoNoiseSeed : f.seed)},
-      {"rate_hz", rate.str()},
+      {"rate_hz", text(f.rate_hz)},
       {"noise", f.no_noise ? "none" : "default"}};
-  if (f.depth_noise_m > 0.0) {
-    std::ostringstream depth;
-    depth << f.depth_noise_m;
-    settings.emplace_back("depth_noise_m", depth.str());
-  }
-  if (f.depth_compression > 0.0) {
-    std::ostringstream compression;
-    compression << f.depth_compression;
-    settings.emplace_back("depth_compression", compression.str());
-  }
+  if (f.depth_noise_m > 0.0) settings.emplace_back("depth_noise_m", text(f.depth_noise_m));
+  if (f.depth_compression > 0.0) settings.emplace_back("depth_compression", text(f.depth_compression));
   if (f.derive_orientations) settings.emplace_back("orientations", "derived from 21 joint positions");
   // What a position-only source and the converter make of each hand, after the tracker's noise.
   const auto as_delivered = [&f](const synth::RowSink& sink) -> synth::RowSink {

@@ -65,7 +65,7 @@ constexpr std::array<Compared, 19> kCompared = {{
 }};
 
 // Every ASL letter's frames (left hands, as the importer reads them), as shapes.
-std::map<char, std::vector<PositionOnlyShape>> asl_letters() {
+std::map<char, std::vector<PositionOnlyShape>> read_asl_letters() {
   std::ifstream csv(test::shared_path(kAsl));
   std::string line;
   std::getline(csv, line);  // header
@@ -85,6 +85,12 @@ std::map<char, std::vector<PositionOnlyShape>> asl_letters() {
     }
   }
   return out;
+}
+
+// Read once for every test of this file.
+const std::map<char, std::vector<PositionOnlyShape>>& asl_letters() {
+  static const std::map<char, std::vector<PositionOnlyShape>> letters = read_asl_letters();
+  return letters;
 }
 
 std::vector<PositionOnlyShape> draws(Family family) {
@@ -118,7 +124,7 @@ float median_nearest(const std::vector<PositionOnlyShape>& drawn, const std::vec
 
 TEST(SynthRealismAsl, EachFamilyIsNearestToTheLettersItDraws) {
   HANDLOCO_REQUIRE_SHARED(kAsl);
-  const auto letters = asl_letters();
+  const auto& letters = asl_letters();
   ASSERT_EQ(letters.size(), 26u);
   std::printf("\n| family | its letters | median nearest-draw mean mm (its letter) | nearest other letter: mm | "
               "its letter's rank of 26 |\n|---|---|---|---|---|\n");
@@ -164,7 +170,7 @@ TEST(SynthRealismAsl, EachFamilyIsNearestToTheLettersItDraws) {
 // compressed toward the wrist puts them when the fist faces the camera.
 TEST(SynthRealismAsl, RealFistsMiddleJointsSitTowardTheBackOfTheHand) {
   HANDLOCO_REQUIRE_SHARED(kAsl);
-  const auto letters = asl_letters();
+  const auto& letters = asl_letters();
   const std::vector<PositionOnlyShape> drawn = draws(Family::Fist);
   const auto joints = position_only_joints();
   for (char letter : {'A', 'S'}) {

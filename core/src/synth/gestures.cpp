@@ -38,6 +38,13 @@ FingerAngles around(const FingerAngles& base, const FingerSpread& s, Rng& rng) {
 
 const FingerAngles& real(QuestPose p, Finger f) { return quest_pose_angles(p).finger(f); }
 
+// A finger held at set flexion angles (MCP, PIP, DIP), with a share of a real
+// pose's abduction, drawn around them: the shape most finger states share.
+FingerAngles held(Finger f, float mcp, float pip, float dip, QuestPose abduction_of, float abduction_share,
+                  const FingerSpread& spread, Rng& rng) {
+  return around({mcp, real(abduction_of, f).mcp_abduction * abduction_share, pip, dip}, spread, rng);
+}
+
 // How tightly a curled finger closes. People's fists are more often looser
 // than the one Quest recording than tighter: Tight is centred on the real
 // pose, Looser opens toward the rule's "curled" threshold, Loose (5 %)
@@ -82,62 +89,49 @@ FingerAngles extended_loosely(Finger f, Rng& rng) {
 }
 FingerAngles relaxed(Finger f, Rng& rng) { return around(real(QuestPose::Relax, f), {-12.0f, 12.0f, -12.0f, 12.0f}, rng); }
 FingerAngles half_curled(Finger f, Rng& rng) {
-  const FingerAngles base{32.0f, real(QuestPose::Fist, f).mcp_abduction * 0.5f, 42.0f, 28.0f};
-  return around(base, {-12.0f, 12.0f, -12.0f, 10.0f}, rng);
+  return held(f, 32.0f, 42.0f, 28.0f, QuestPose::Fist, 0.5f, {-12.0f, 12.0f, -12.0f, 10.0f}, rng);
 }
 FingerAngles clawed(Finger f, Rng& rng) {
-  const FingerAngles base{0.0f, real(QuestPose::Flat, f).mcp_abduction, 85.0f, 57.0f};
-  return around(base, {-10.0f, 18.0f, -22.0f, 20.0f}, rng);
+  return held(f, 0.0f, 85.0f, 57.0f, QuestPose::Flat, 1.0f, {-10.0f, 18.0f, -22.0f, 20.0f}, rng);
 }
 FingerAngles loosely_curled(Finger f, Rng& rng) {
-  const FingerAngles base{50.0f, real(QuestPose::Fist, f).mcp_abduction, 75.0f, 50.0f};
-  return around(base, {-12.0f, 15.0f, -15.0f, 15.0f}, rng);
+  return held(f, 50.0f, 75.0f, 50.0f, QuestPose::Fist, 1.0f, {-12.0f, 15.0f, -15.0f, 15.0f}, rng);
 }
 // Resting on the thumb's tip or pad (ASL D, O): knuckle and middle joint half bent.
 FingerAngles resting_on_thumb(Finger f, Rng& rng) {
-  const FingerAngles base{40.0f, real(QuestPose::Fist, f).mcp_abduction * 0.5f, 56.0f, 37.0f};
-  return around(base, {-8.0f, 10.0f, -10.0f, 12.0f}, rng);
+  return held(f, 40.0f, 56.0f, 37.0f, QuestPose::Fist, 0.5f, {-8.0f, 10.0f, -10.0f, 12.0f}, rng);
 }
 // Curved as in an O: the knuckle a little, the middle joint well bent.
 FingerAngles ring_curved(Finger f, Rng& rng) {
-  const FingerAngles base{22.0f, real(QuestPose::Fist, f).mcp_abduction * 0.5f, 64.0f, 42.0f};
-  return around(base, {-7.0f, 7.0f, -10.0f, 12.0f}, rng);
+  return held(f, 22.0f, 64.0f, 42.0f, QuestPose::Fist, 0.5f, {-7.0f, 7.0f, -10.0f, 12.0f}, rng);
 }
 FingerAngles ball_curved(Finger f, Rng& rng) {
-  const FingerAngles base{15.0f, real(QuestPose::Flat, f).mcp_abduction, 40.0f, 28.0f};
-  return around(base, {-8.0f, 8.0f, -10.0f, 10.0f}, rng);
+  return held(f, 15.0f, 40.0f, 28.0f, QuestPose::Flat, 1.0f, {-8.0f, 8.0f, -10.0f, 10.0f}, rng);
 }
 FingerAngles hooked(Finger f, Rng& rng) {
-  const FingerAngles base{12.0f, real(QuestPose::Flat, f).mcp_abduction, 92.0f, 58.0f};
-  return around(base, {-10.0f, 10.0f, -10.0f, 10.0f}, rng);
+  return held(f, 12.0f, 92.0f, 58.0f, QuestPose::Flat, 1.0f, {-10.0f, 10.0f, -10.0f, 10.0f}, rng);
 }
 FingerAngles tips_down(Finger f, Rng& rng) {
-  const FingerAngles base{18.0f, real(QuestPose::Fist, f).mcp_abduction * 0.5f, 98.0f, 62.0f};
-  return around(base, {-10.0f, 8.0f, -10.0f, 8.0f}, rng);
+  return held(f, 18.0f, 98.0f, 62.0f, QuestPose::Fist, 0.5f, {-10.0f, 8.0f, -10.0f, 8.0f}, rng);
 }
 // Around a cup or a thick handle, 5-8 cm across (a thin handle is a fist, and
 // the rule says so: docs/synthesizer.md).
 FingerAngles wrapped(Finger f, Rng& rng) {
-  const FingerAngles base{24.0f, real(QuestPose::Fist, f).mcp_abduction * 0.6f, 60.0f, 40.0f};
-  return around(base, {-8.0f, 6.0f, -8.0f, 10.0f}, rng);
+  return held(f, 24.0f, 60.0f, 40.0f, QuestPose::Fist, 0.6f, {-8.0f, 6.0f, -8.0f, 10.0f}, rng);
 }
 FingerAngles arched(Finger f, Rng& rng) {  // typing: the middle joints well bent
-  const FingerAngles base{22.0f, real(QuestPose::Flat, f).mcp_abduction, 58.0f, 36.0f};
-  return around(base, {-8.0f, 8.0f, -6.0f, 10.0f}, rng);
+  return held(f, 22.0f, 58.0f, 36.0f, QuestPose::Flat, 1.0f, {-8.0f, 8.0f, -6.0f, 10.0f}, rng);
 }
 FingerAngles half_open(Finger f, Rng& rng) {
-  const FingerAngles base{12.0f, real(QuestPose::Flat, f).mcp_abduction, 20.0f, 12.0f};
-  return around(base, {-8.0f, 8.0f, -10.0f, 10.0f}, rng);
+  return held(f, 12.0f, 20.0f, 12.0f, QuestPose::Flat, 1.0f, {-8.0f, 8.0f, -10.0f, 10.0f}, rng);
 }
 // One of scissors' or walking fingers: bent at the knuckle, the rest of it
 // straight (so not folded: pose_rule.hpp).
 FingerAngles knuckle_bent(Finger f, Rng& rng) {
-  const FingerAngles base{35.0f, real(QuestPose::Flat, f).mcp_abduction, 8.0f, 5.0f};
-  return around(base, {-15.0f, 15.0f, -8.0f, 8.0f}, rng);
+  return held(f, 35.0f, 8.0f, 5.0f, QuestPose::Flat, 1.0f, {-15.0f, 15.0f, -8.0f, 8.0f}, rng);
 }
 FingerAngles hanging(Finger f, Rng& rng) {
-  const FingerAngles base{62.0f, real(QuestPose::Flat, f).mcp_abduction, 35.0f, 22.0f};
-  return around(base, {-15.0f, 15.0f, -15.0f, 20.0f}, rng);
+  return held(f, 62.0f, 35.0f, 22.0f, QuestPose::Flat, 1.0f, {-15.0f, 15.0f, -15.0f, 20.0f}, rng);
 }
 // A pointing hand's index, around the real point's.
 FingerAngles pointing_index(Rng& rng) {

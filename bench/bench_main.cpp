@@ -90,7 +90,7 @@ void BM_FeatureExtraction(benchmark::State& state) {
 }
 BENCHMARK(BM_FeatureExtraction);
 
-// The interlock's finger-state check on one raw frame (16 atan2 for the four long
+// The interlock's finger-state check on one raw frame (12 atan2 for the four long
 // fingers' flexion, then the thresholds): what an onset costs beside the model
 // (BM_FeaturesAndInference, the same frames, is the baseline in the same run).
 void BM_InterlockVerdict(benchmark::State& state) {

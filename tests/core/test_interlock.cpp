@@ -49,10 +49,14 @@ TEST(Interlock, AStraightFingerHasNoFlexionAndAFoldedOneAddsItsAngles) {
   }
   const auto flexion = long_finger_flexion(frame);
   ASSERT_TRUE(flexion);
-  EXPECT_NEAR((*flexion)[0], 0.0f, 1e-3f);
+  EXPECT_NEAR(flexion->whole[0], 0.0f, 1e-3f);
+  EXPECT_NEAR(flexion->middle_joint[0], 0.0f, 1e-3f);
   // Off the wrist's line by 2 cm over 8 cm at the knuckle, then 90 + 90 degrees.
   const float knuckle = static_cast<float>(std::atan2(0.02, 0.08) * 180.0 / 3.141592653589793);
-  for (int f = 1; f < 4; ++f) EXPECT_NEAR((*flexion)[static_cast<std::size_t>(f)], knuckle + 180.0f, 1e-3f);
+  for (std::size_t f = 1; f < 4; ++f) {
+    EXPECT_NEAR(flexion->whole[f], knuckle + 180.0f, 1e-3f);
+    EXPECT_NEAR(flexion->middle_joint[f], 90.0f, 1e-3f);  // the first of the two right angles
+  }
   const InterlockVerdict v = interlock_verdict(*flexion, InterlockParams{});
   EXPECT_FALSE(v.fist);  // the index is straight
   EXPECT_TRUE(v.pointing);
@@ -104,6 +108,33 @@ TEST(Interlock, EverySyntheticFistAndPointingHandPassesAndOpenFingersAreVetoed) 
   EXPECT_FALSE(interlock_verdict(hand_of(synth::canonical_pose(Family::LittleOut)), params).fist);
 }
 
+// Fingers bent as far as a fist's but at the knuckles alone, the middle joints
+// nearly straight, are no fist: what the real ASL J reads like through
+// MediaPipe's depth (docs/interlock.md), and what a flat hand folded at the
+// knuckles is. The whole flexion alone would let it through.
+TEST(Interlock, FingersBentAtTheKnucklesAloneAreNoFist) {
+  synth::HandPose knuckles = synth::canonical_pose(Family::Fist);
+  for (synth::FingerAngles& f : knuckles.fingers) {
+    f.mcp_flexion = 120.0f;
+    f.pip_flexion = 40.0f;
+    f.dip_flexion = 20.0f;
+  }
+  const auto flexion = long_finger_flexion(hand_of(knuckles));
+  ASSERT_TRUE(flexion);
+  for (std::size_t f = 0; f < 4; ++f) {
+    EXPECT_GE(flexion->whole[f], InterlockParams{}.fist_min_flexion_deg) << "finger " << f;
+    // Within a few degrees: the skeleton's bones do not lie exactly on its joint axes.
+    EXPECT_NEAR(flexion->middle_joint[f], 40.0f, 5.0f) << "finger " << f;
+  }
+  EXPECT_FALSE(interlock_verdict(*flexion, InterlockParams{}).fist);
+  InterlockParams whole_only;
+  whole_only.fist_min_middle_joint_deg = 0.0;
+  EXPECT_TRUE(interlock_verdict(*flexion, whole_only).fist);
+  // The same fingers curled at the middle joint too: a fist.
+  for (synth::FingerAngles& f : knuckles.fingers) f.pip_flexion = 75.0f;
+  EXPECT_TRUE(interlock_verdict(hand_of(knuckles), InterlockParams{}).fist);
+}
+
 TEST(Interlock, AVetoMovesTheMotionsProbabilityOntoUnknown) {
   std::array<float, 3> p{0.7f, 0.2f, 0.1f};
   apply_interlock({false, true}, 0, 1, 2, p);
@@ -125,6 +156,9 @@ TEST(Interlock, AVetoMovesTheMotionsProbabilityOntoUnknown) {
 TEST(Interlock, ThresholdsOutsideACircleAreRefused) {
   InterlockParams p;
   p.fist_min_flexion_deg = -1.0;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p = {};
+  p.fist_min_middle_joint_deg = 361.0;
   EXPECT_THROW(p.validate(), std::invalid_argument);
   p = {};
   p.pointing_others_min_flexion_deg = std::nan("");

@@ -2,12 +2,12 @@
 // real hand sets in ../shared, held to the targets
 // (accuracy >= 98.5 % and under 1 % of real still frames starting a motion at
 // the gesture filter's enter probability; on ASL issue 13's own: accuracy
-// >= 97 % and at most 0.5 % of real unknown frames read as motion at argmax)
-// where they meet them
-// today, so that CI catches a model or a pipe change that loses what was won.
-// Where a model misses a target today (the position model's accuracy on ASL,
-// false motions at 0.9 on ASL, letters under 90 %) the figures are printed,
-// not asserted: issue 13 is open for them. Skipped when ../shared is absent.
+// >= 97 % and at most 0.5 % of real unknown frames read as motion at argmax,
+// none at the enter probability) where they meet them today, so that CI
+// catches a model or a pipe change that loses what was won. Where a model
+// misses a target today (the position model's accuracy on ASL, letters under
+// 90 %) the figures are printed, not asserted: issue 13 is open for them.
+// Skipped when ../shared is absent.
 //   ctest --test-dir build/<dir> -R RealDataTargets -V
 
 #include <gtest/gtest.h>
@@ -105,27 +105,26 @@ TEST(RealDataTargets, ThePoseModelOnRealAslHandsThroughTheConverter) {
   EXPECT_EQ(s.point.still_frames, 5658);
   // Issue 13's targets this model meets since it trains on synthetic hands as the
   // converter delivers them (scripts/lib/training-sets.sh): accuracy >= 97 %
-  // (97.23 %) and at most 0.5 % of real unknown frames read as motion at argmax
-  // (6 of 5,658, 0.11 %).
+  // (97.26 %) and at most 0.5 % of real unknown frames read as motion at argmax
+  // (3 of 5,658, 0.05 %); and none at 0.9 since the interlock's fist asks for a
+  // bent middle joint (docs/interlock.md; J's frames bent at the knuckles alone).
   EXPECT_GE(s.accuracy, kAslAccuracyTarget);
   EXPECT_LE(s.unknown_as_motion, 0.005);
-  EXPECT_LT(s.point.false_motion_rate(), kFalseMotionTarget);
-  // Not yet met (issue 13): none at 0.9 (2 of 5,658) and every letter >= 90 %
-  // (Z 182 of 403 at 0.9). Printed above.
+  EXPECT_EQ(s.point.false_motions, 0);
+  // Not yet met (issue 13): every letter >= 90 % (Z 182 of 403 at 0.9). Printed above.
 }
 
 TEST(RealDataTargets, ThePositionModelOnRealAslHandsIsReported) {
   HANDLOCO_REQUIRE_SHARED(kAsl);
-  // Accuracy (96 %, target 97 %) and false motions at 0.9 (3, target none) are not
-  // met yet (issue 13): printed for the log; the set must at least be read whole.
+  // Accuracy (96 %, target 97 %) is not met yet (issue 13): printed for the log;
+  // the set must at least be read whole.
   const Scores s = score("gesture-position.json", asl_capture(false));
   EXPECT_EQ(s.point.still_frames + s.point.motion_frames, 8480);
-  // Issue 13's argmax target, met since its synthesizer coverage (10 of 5,658, 0.18 %):
-  // at most 0.5 % of real unknown frames read as motion.
+  // Issue 13's argmax target, met since its synthesizer coverage (0 of 5,658
+  // behind the interlock, 10 of the MLP alone): at most 0.5 % of real unknown
+  // frames read as motion; and none at 0.9 (17 of the MLP alone, docs/interlock.md).
   EXPECT_LE(s.unknown_as_motion, 0.005);
-  // What the interlock wins is held (docs/interlock.md: 17 false motions at 0.9
-  // of the MLP alone, 3 behind the interlock, one miss more).
-  EXPECT_LT(s.point.false_motions, s.mlp_point.false_motions * 8 / 10);
+  EXPECT_EQ(s.point.false_motions, 0);
   EXPECT_LE(s.point.misses, s.mlp_point.misses + s.point.motion_frames / 100);
 }
 

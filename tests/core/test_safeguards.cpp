@@ -43,13 +43,14 @@ LabelledDataset data_of(std::string_view feature_set, const std::vector<std::pai
       if (extractor.extract(frame, scratch.data()) != FeatureStatus::Ok) continue;
       values.insert(values.end(), scratch.begin(), scratch.end());
       const auto flexion = long_finger_flexion(frame);
-      for (std::size_t f = 0; f < 4; ++f) flexions.push_back((*flexion)[f]);
+      flexions.insert(flexions.end(), flexion->whole.begin(), flexion->whole.end());
+      flexions.insert(flexions.end(), flexion->middle_joint.begin(), flexion->middle_joint.end());
       data.labels.push_back(label);
     }
   }
   const auto n = static_cast<Eigen::Index>(data.labels.size());
   data.features = Eigen::Map<Eigen::MatrixXf>(values.data(), static_cast<Eigen::Index>(extractor.width()), n);
-  data.finger_flexion = Eigen::Map<Eigen::Matrix4Xf>(flexions.data(), 4, n);
+  data.finger_flexion = Eigen::Map<Eigen::Matrix<float, 8, Eigen::Dynamic>>(flexions.data(), 8, n);
   return data;
 }
 
@@ -155,7 +156,7 @@ TEST(SafeguardEvaluation, ThePipesFiguresCountTheVetoesAndTheMlpsStandBeside) {
   both.ood_gate = &gate;
   EXPECT_THROW(evaluate_model(model, data, 0.9, both), std::invalid_argument);
   LabelledDataset no_flexion = data;
-  no_flexion.finger_flexion.resize(4, 0);
+  no_flexion.finger_flexion.resize(8, 0);
   EXPECT_THROW(evaluate_model(model, no_flexion, 0.9, interlock), std::invalid_argument);
 }
 

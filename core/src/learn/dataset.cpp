@@ -93,6 +93,13 @@ nlohmann::json per_class_json(const std::vector<std::string>& classes, const std
   return j;
 }
 
+// A frame's eight interlock figures (LabelledDataset::finger_flexion's rows), NaN where unreadable.
+void append_flexion(const std::optional<FingerFlexion>& flexion, std::vector<float>& out) {
+  constexpr float kUnreadable = std::numeric_limits<float>::quiet_NaN();
+  for (std::size_t f = 0; f < 4; ++f) out.push_back(flexion ? flexion->whole[f] : kUnreadable);
+  for (std::size_t f = 0; f < 4; ++f) out.push_back(flexion ? flexion->middle_joint[f] : kUnreadable);
+}
+
 nlohmann::json unusable_json(const std::array<std::int64_t, 4>& by_status) {
   nlohmann::json j = nlohmann::json::object();
   for (std::size_t s = 1; s < kStatusCount; ++s) {
@@ -136,7 +143,7 @@ LabelledDataset load_labelled_dataset(std::span<const std::filesystem::path> fil
   const std::size_t width = extractor.width();
   std::vector<float> values;  // column after column; becomes `features` at the end
   std::vector<float> scratch(width);
-  std::vector<float> flexions;  // four per used frame; becomes `finger_flexion`
+  std::vector<float> flexions;  // eight per used frame; becomes `finger_flexion`
 
   for (const std::filesystem::path& path : files) {
     CaptureReader reader(path);
@@ -175,10 +182,7 @@ LabelledDataset load_labelled_dataset(std::span<const std::filesystem::path> fil
       ++stats.frames_per_class[static_cast<std::size_t>(label)];
       data.labels.push_back(label);
       values.insert(values.end(), scratch.begin(), scratch.end());
-      const std::optional<std::array<float, 4>> flexion = long_finger_flexion(row.frame);
-      for (std::size_t finger = 0; finger < 4; ++finger) {
-        flexions.push_back(flexion ? (*flexion)[finger] : std::numeric_limits<float>::quiet_NaN());
-      }
+      append_flexion(long_finger_flexion(row.frame), flexions);
     }
     if (extractor.info().needs_orientations && saw_active && !saw_orientation) {
       throw InputError(stats.file, 0,
@@ -191,8 +195,8 @@ LabelledDataset load_labelled_dataset(std::span<const std::filesystem::path> fil
   }
   data.features = Eigen::Map<const Eigen::MatrixXf>(values.data(), static_cast<Eigen::Index>(width),
                                                     static_cast<Eigen::Index>(data.labels.size()));
-  data.finger_flexion =
-      Eigen::Map<const Eigen::Matrix4Xf>(flexions.data(), 4, static_cast<Eigen::Index>(data.labels.size()));
+  data.finger_flexion = Eigen::Map<const Eigen::Matrix<float, 8, Eigen::Dynamic>>(
+      flexions.data(), 8, static_cast<Eigen::Index>(data.labels.size()));
   return data;
 }
 

@@ -37,10 +37,13 @@ class FiguresCounter {
 };
 
 InterlockVerdict verdict_of(const LabelledDataset& data, std::size_t frame, const InterlockParams& params) {
-  std::array<float, 4> flexion{};
+  FingerFlexion flexion;
+  const auto column = static_cast<Eigen::Index>(frame);
   for (std::size_t f = 0; f < 4; ++f) {
-    flexion[f] = data.finger_flexion(static_cast<Eigen::Index>(f), static_cast<Eigen::Index>(frame));
-    if (std::isnan(flexion[f])) return InterlockVerdict{false, false};  // as the pipe: unreadable, no motion
+    flexion.whole[f] = data.finger_flexion(static_cast<Eigen::Index>(f), column);
+    flexion.middle_joint[f] = data.finger_flexion(static_cast<Eigen::Index>(f + 4), column);
+    // As the pipe: unreadable, no motion.
+    if (std::isnan(flexion.whole[f]) || std::isnan(flexion.middle_joint[f])) return InterlockVerdict{false, false};
   }
   return interlock_verdict(flexion, params);
 }

@@ -27,15 +27,16 @@ void check_threshold(double value, const char* name) {
 
 void InterlockParams::validate() const {
   check_threshold(fist_min_flexion_deg, "fist_min_flexion_deg");
+  check_threshold(fist_min_middle_joint_deg, "fist_min_middle_joint_deg");
   check_threshold(pointing_index_max_flexion_deg, "pointing_index_max_flexion_deg");
   check_threshold(pointing_others_min_flexion_deg, "pointing_others_min_flexion_deg");
 }
 
-std::optional<std::array<float, 4>> long_finger_flexion(const HandFrame& frame) {
+std::optional<FingerFlexion> long_finger_flexion(const HandFrame& frame) {
   const JointPose& wrist = frame[Joint::Wrist];
   if (!wrist.position_valid()) return std::nullopt;
-  std::array<float, 4> flexion{};
-  for (std::size_t finger = 0; finger < flexion.size(); ++finger) {
+  FingerFlexion flexion;
+  for (std::size_t finger = 0; finger < flexion.whole.size(); ++finger) {
     const std::array<Joint, 4>& chain = kFingerChains[finger + 1];  // the long fingers, past the thumb
     Eigen::Vector3d previous = Eigen::Vector3d::Zero();
     Eigen::Vector3d from = wrist.position.cast<double>();
@@ -49,27 +50,35 @@ std::optional<std::array<float, 4>> long_finger_flexion(const HandFrame& frame) 
       if (!(length > 1e-6)) return std::nullopt;  // coincident joints (or NaN): no direction
       const Eigen::Vector3d direction = segment / length;
       // atan2 of |cross| and dot: accurate for nearly straight segments, where acos is not.
-      if (k > 0) total += std::atan2(previous.cross(direction).norm(), previous.dot(direction));
+      if (k > 0) {
+        const double angle = std::atan2(previous.cross(direction).norm(), previous.dot(direction));
+        total += angle;
+        // k == 2: the segment proximal -> intermediate against intermediate -> distal.
+        if (k == 2) flexion.middle_joint[finger] = static_cast<float>(angle * kDegreesPerRadian);
+      }
       previous = direction;
       from = to;
     }
-    flexion[finger] = static_cast<float>(total * kDegreesPerRadian);
+    flexion.whole[finger] = static_cast<float>(total * kDegreesPerRadian);
   }
   return flexion;
 }
 
-InterlockVerdict interlock_verdict(const std::array<float, 4>& flexion, const InterlockParams& params) {
+InterlockVerdict interlock_verdict(const FingerFlexion& flexion, const InterlockParams& params) {
   InterlockVerdict verdict;
-  for (float f : flexion) verdict.fist = verdict.fist && f >= params.fist_min_flexion_deg;
-  verdict.pointing = flexion[0] <= params.pointing_index_max_flexion_deg;
-  for (std::size_t i = 1; i < flexion.size(); ++i) {
-    verdict.pointing = verdict.pointing && flexion[i] >= params.pointing_others_min_flexion_deg;
+  for (std::size_t i = 0; i < flexion.whole.size(); ++i) {
+    verdict.fist = verdict.fist && flexion.whole[i] >= params.fist_min_flexion_deg &&
+                   flexion.middle_joint[i] >= params.fist_min_middle_joint_deg;
+  }
+  verdict.pointing = flexion.whole[0] <= params.pointing_index_max_flexion_deg;
+  for (std::size_t i = 1; i < flexion.whole.size(); ++i) {
+    verdict.pointing = verdict.pointing && flexion.whole[i] >= params.pointing_others_min_flexion_deg;
   }
   return verdict;
 }
 
 InterlockVerdict interlock_verdict(const HandFrame& frame, const InterlockParams& params) {
-  const std::optional<std::array<float, 4>> flexion = long_finger_flexion(frame);
+  const std::optional<FingerFlexion> flexion = long_finger_flexion(frame);
   if (!flexion) return InterlockVerdict{false, false};
   return interlock_verdict(*flexion, params);
 }

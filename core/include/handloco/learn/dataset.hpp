@@ -53,10 +53,11 @@ struct LabelledDataset {
   std::vector<std::string> classes;
   Eigen::MatrixXf features;  // feature width x frames, one column per used frame
   std::vector<int> labels;   // a class index per column
-  // Per column, the flexion of index, middle, ring and little from the joints'
-  // positions (interlock.hpp's long_finger_flexion), NaN where it cannot be read:
-  // what the interlock sees of the frame, beside what the MLP sees.
-  Eigen::Matrix4Xf finger_flexion;
+  // Per column, what the interlock sees of the frame beside what the MLP sees
+  // (interlock.hpp's long_finger_flexion, from the joints' positions): rows 0-3
+  // the whole flexion of index, middle, ring and little, rows 4-7 their middle
+  // joints'; NaN where it cannot be read.
+  Eigen::Matrix<float, 8, Eigen::Dynamic> finger_flexion;
   std::vector<DatasetFileStats> files;
 
   std::size_t frames() const { return labels.size(); }

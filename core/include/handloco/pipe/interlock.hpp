@@ -4,7 +4,10 @@
 // finger-state check read from the joints' positions agree:
 //
 //   fist     : every long finger curled: its flexion >= fist_min_flexion_deg
-//              (the thumb is ignored: over, beside or tucked in are all fists)
+//              and its middle joint bent >= fist_min_middle_joint_deg (a curl,
+//              not a finger bent at the knuckle alone: the label rule's
+//              "curled" asks the same of the middle joint, pose_rule.hpp); the
+//              thumb is ignored (over, beside or tucked in are all fists)
 //   pointing : the index extended (flexion <= pointing_index_max_flexion_deg)
 //              and middle, ring and little not extended (each >=
 //              pointing_others_min_flexion_deg; low enough that fingers resting
@@ -40,6 +43,7 @@ namespace handloco {
 struct InterlockParams {
   bool enabled = false;  // PipelineParams{} is the bare pipe; default_config() turns it on
   double fist_min_flexion_deg = 150.0;
+  double fist_min_middle_joint_deg = 50.0;
   double pointing_index_max_flexion_deg = 120.0;
   double pointing_others_min_flexion_deg = 95.0;
 
@@ -47,9 +51,15 @@ struct InterlockParams {
   void validate() const;
 };
 
-// Flexion of index, middle, ring and little (degrees), or nullopt when a
-// joint the chain needs has no valid position or two joints coincide.
-std::optional<std::array<float, 4>> long_finger_flexion(const HandFrame& frame);
+// What the interlock reads of index, middle, ring and little (degrees).
+struct FingerFlexion {
+  std::array<float, 4> whole{};         // the sum of the chain's angles
+  std::array<float, 4> middle_joint{};  // the angle at the middle (PIP) joint alone
+};
+
+// The long fingers' flexion, or nullopt when a joint the chain needs has no
+// valid position or two joints coincide.
+std::optional<FingerFlexion> long_finger_flexion(const HandFrame& frame);
 
 // Which motions the finger states allow.
 struct InterlockVerdict {
@@ -57,7 +67,7 @@ struct InterlockVerdict {
   bool pointing = true;
 };
 
-InterlockVerdict interlock_verdict(const std::array<float, 4>& flexion, const InterlockParams& params);
+InterlockVerdict interlock_verdict(const FingerFlexion& flexion, const InterlockParams& params);
 // For a frame: a frame whose flexion cannot be read allows no motion.
 InterlockVerdict interlock_verdict(const HandFrame& frame, const InterlockParams& params);
 

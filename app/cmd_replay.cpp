@@ -189,7 +189,10 @@ void add_replay_command(CLI::App& app, Action& action) {
         flags->render.watched_dir = watched_dir;
       }
       if (!flags->cloud.empty() && !watched_dir) {
-        const CollisionMap map = load_collision_map(flags->cloud);
+        // Read once: the collision index and, with --render, the renderer take it.
+        auto map_cloud = std::make_shared<const render::PointCloud>(render::load_point_cloud(flags->cloud));
+        const CollisionMap map = index_collision_map(*map_cloud, flags->cloud);
+        if (!flags->render.dir.empty()) flags->render.loaded = std::move(map_cloud);
         o.collision_map = map.index;
         std::cout << "replay: " << describe(map, flags->cloud, o.pipeline.collision.enabled) << '\n';
       }

@@ -32,10 +32,9 @@ struct CollisionMap {
   double build_s = 0.0;  // the index's build time, for the log line
 };
 
-// Loads `path` (PLY or PCD) and indexes its points. A malformed file is the
-// loader's InputError (file:line: what); a file without points is one too.
-inline CollisionMap load_collision_map(const std::filesystem::path& path) {
-  const render::PointCloud cloud = render::load_point_cloud(path);
+// Indexes the points of `cloud`, read from `path`: a cloud without points is an
+// InputError.
+inline CollisionMap index_collision_map(const render::PointCloud& cloud, const std::filesystem::path& path) {
   if (cloud.empty()) throw InputError(path.string(), 0, "the map has no points: nothing to collide with or tether to");
   std::vector<Eigen::Vector3f> points;
   points.reserve(cloud.size());
@@ -45,6 +44,12 @@ inline CollisionMap load_collision_map(const std::filesystem::path& path) {
   map.index = std::make_shared<const PointIndex>(std::move(points));
   map.build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return map;
+}
+
+// Loads `path` (PLY or PCD) and indexes its points. A malformed file is the
+// loader's InputError (file:line: what); a file without points is one too.
+inline CollisionMap load_collision_map(const std::filesystem::path& path) {
+  return index_collision_map(render::load_point_cloud(path), path);
 }
 
 // The log line for a loaded map: "map F: N points, indexed in S s" (and whether collision is off).

@@ -19,6 +19,7 @@
 #include "handloco/io/atomic_file.hpp"
 #include "handloco/io/utf8_path.hpp"
 #include "handloco/render/cloud_loader.hpp"
+#include "handloco/render/voxel_downsample.hpp"
 #include "handloco/vulkan/live_map.hpp"
 #include "handloco/vulkan/replay_frames.hpp"
 #include "path_option.hpp"
@@ -32,6 +33,9 @@ struct ReplayRenderFlags {
   std::string size = "640x360";
   std::filesystem::path cloud = "assets/scenes/warehouse.ply";  // replay's --cloud, when given
   bool watched_dir = false;  // --watch on a directory: start empty, the watch brings the maps
+  // The map replay already read for collision (full resolution), drawn from memory
+  // rather than read again; null: read `cloud`.
+  std::shared_ptr<const render::PointCloud> loaded;
   float voxel = 0.0f;
   std::filesystem::path video;
 };
@@ -122,14 +126,22 @@ class ReplayRender {
     options.dir = f.dir;
     options.every = f.every;
     parse_replay_size(f.size, &options.width, &options.height);
-    const render::PointCloud cloud =
-        f.watched_dir ? render::PointCloud{} : render::load_point_cloud(f.cloud, {f.voxel});
+    const render::PointCloud cloud = drawn_cloud(f);
     std::error_code error;
     std::filesystem::create_directories(f.dir, error);
     if (error) throw std::runtime_error(f.dir.string() + ": cannot create the frame directory: " + error.message());
     renderer_ = std::make_unique<vulkan::Renderer>();
     renderer_->set_cloud(cloud);
     writer_ = std::make_unique<vulkan::ReplayFrameWriter>(*renderer_, options);
+  }
+
+  // What the renderer starts with: nothing for a watched directory, else the map (read
+  // once: replay's collision map when it has one), voxel-downsampled when asked, as
+  // load_point_cloud would.
+  static render::PointCloud drawn_cloud(const ReplayRenderFlags& f) {
+    if (f.watched_dir) return {};
+    if (!f.loaded) return render::load_point_cloud(f.cloud, {f.voxel});
+    return f.voxel > 0.0f ? render::voxel_downsample(*f.loaded, f.voxel) : *f.loaded;
   }
 
   // For --watch (handloco/vulkan/live_map.hpp), which swaps the clouds it draws.

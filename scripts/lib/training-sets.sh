@@ -1,6 +1,7 @@
 # shellcheck shell=bash
 # The shipped models' synthetic training sets, in one place: sourced by
-# scripts/train-models, scripts/seed-spread and scripts/real-data-protocols.
+# scripts/train-models, scripts/seed-spread, scripts/safeguard-table and
+# scripts/real-data-protocols.
 #
 #   synthesize_training_sets HANDLOCO   writes train-*.capture.csv into the current folder
 #   training_sets MODEL                 prints the files MODEL (pose | position) trains on
@@ -21,12 +22,23 @@ synthesize_training_sets() {
   # docs/synthesizer.md).
   "$handloco" synth --frames 5000 --seed 25 --depth-noise 0.01 --depth-compression 0.5 --derive-orientations \
     --out train-derived-compressed.capture.csv
+  # Hands bent at the knuckles alone (a table-top hand), with depth noise and with
+  # compression: what compressed depth makes of some real hands (the real ASL J)
+  # looks like a fist to the position model unless it has seen these.
+  "$handloco" synth --frames 3000 --seed 26 --depth-noise 0.01 --families knuckles-bent --out train-knuckles.capture.csv
+  "$handloco" synth --frames 3000 --seed 27 --depth-noise 0.01 --depth-compression 0.5 --families knuckles-bent \
+    --out train-knuckles-compressed.capture.csv
 }
 
 training_sets() {
   local sets="train-all.capture.csv train-hard.capture.csv train-depth.capture.csv"
-  # The position model reads only the 21 positions, which the derived set leaves
-  # as drawn: to it that set would be a second depth-noise set, so it is left out.
-  [[ $1 == pose ]] && sets+=" train-derived.capture.csv train-derived-compressed.capture.csv"
+  if [[ $1 == pose ]]; then
+    sets+=" train-derived.capture.csv train-derived-compressed.capture.csv"
+  else
+    # The position model reads only the 21 positions, which the derived sets leave as
+    # drawn: to it train-derived would be a second depth-noise set (left out) and
+    # train-derived-compressed a compressed-depth one; with it, the knuckle-bent hands.
+    sets+=" train-derived-compressed.capture.csv train-knuckles.capture.csv train-knuckles-compressed.capture.csv"
+  fi
   echo "$sets"
 }

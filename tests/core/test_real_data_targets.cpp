@@ -116,13 +116,12 @@ TEST(RealDataTargets, ThePoseModelOnRealAslHandsThroughTheConverter) {
 
 TEST(RealDataTargets, ThePositionModelOnRealAslHandsIsReported) {
   HANDLOCO_REQUIRE_SHARED(kAsl);
-  // Accuracy (96 %, target 97 %) is not met yet (issue 13): printed for the log;
-  // the set must at least be read whole.
+  // Accuracy (96.73 %, target 97 %) is not met yet (issue 13): printed for the
+  // log; the set must at least be read whole.
   const Scores s = score("gesture-position.json", asl_capture(false));
   EXPECT_EQ(s.point.still_frames + s.point.motion_frames, 8480);
-  // Issue 13's argmax target, met since its synthesizer coverage (0 of 5,658
-  // behind the interlock, 10 of the MLP alone): at most 0.5 % of real unknown
-  // frames read as motion; and none at 0.9 (17 of the MLP alone, docs/interlock.md).
+  // Issue 13's argmax target (none of 5,658 behind the interlock, 2 of the MLP
+  // alone): at most 0.5 % of real unknown frames read as motion; and none at 0.9.
   EXPECT_LE(s.unknown_as_motion, 0.005);
   EXPECT_EQ(s.point.false_motions, 0);
   EXPECT_LE(s.point.misses, s.mlp_point.misses + s.point.motion_frames / 100);

@@ -485,6 +485,18 @@ HandPose draw(Family family, Rng& rng) {
       p.thumb = rng.chance(0.5) ? thumb_flat(rng) : thumb_spread(rng);
       break;
     }
+    case Family::KnucklesBent: {
+      const float knuckle = rng.uniformf(55.0f, 95.0f);
+      for (Finger f : kLongFingers) {
+        FingerAngles& a = p.finger(f);
+        a.mcp_flexion = knuckle + rng.uniformf(-8.0f, 8.0f);
+        a.mcp_abduction = rng.uniformf(-5.0f, 5.0f);
+        a.pip_flexion = rng.uniformf(0.0f, 40.0f);
+        a.dip_flexion = kDipPerPip * a.pip_flexion + static_cast<float>(rng.normal(0.0, 5.0));
+      }
+      p.thumb = rng.chance(0.5) ? thumb_flat(rng) : thumb_relaxed(rng);
+      break;
+    }
   }
   return clamped(p);
 }

@@ -68,6 +68,7 @@ enum class Family : std::uint8_t {
   Typing,
   Scissors,
   FingerDown,
+  KnucklesBent,
 };
 
 struct FamilyInfo {
@@ -83,7 +84,7 @@ struct FamilyInfo {
   bool in_default_mix = true;
 };
 
-inline constexpr std::array<FamilyInfo, 40> kFamilies = {{
+inline constexpr std::array<FamilyInfo, 41> kFamilies = {{
     {Family::Fist, "fist", GestureClass::Fist, false, "all fingers curled; thumb over, beside or tucked in"},
     {Family::Pointing, "pointing", GestureClass::Pointing, false,
      "index extended (straight to slightly bent), others curled; thumb out or tucked"},
@@ -133,6 +134,11 @@ inline constexpr std::array<FamilyInfo, 40> kFamilies = {{
      "index and middle in different non-curled states (walking fingers, scissors), others relaxed or curled"},
     {Family::FingerDown, "finger-down", GestureClass::Unknown, false,
      "an open or flat hand with one finger hanging down"},
+    // Drawn only by name (not a member of `hard-negatives` either, so the sets that
+    // name that group stay as they were): the position model's training asks for it
+    // (scripts/lib/training-sets.sh, assets/models/README.md).
+    {Family::KnucklesBent, "knuckles-bent", GestureClass::Unknown, false,
+     "the fingers bent at the knuckles, the rest of them straight or nearly (a table-top hand, ASL's bent B)", false},
 }};
 
 const FamilyInfo& family_info(Family f);

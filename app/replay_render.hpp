@@ -126,22 +126,23 @@ class ReplayRender {
     options.dir = f.dir;
     options.every = f.every;
     parse_replay_size(f.size, &options.width, &options.height);
-    const render::PointCloud cloud = drawn_cloud(f);
+    const std::shared_ptr<const render::PointCloud> cloud = drawn_cloud(f);
     std::error_code error;
     std::filesystem::create_directories(f.dir, error);
     if (error) throw std::runtime_error(f.dir.string() + ": cannot create the frame directory: " + error.message());
     renderer_ = std::make_unique<vulkan::Renderer>();
-    renderer_->set_cloud(cloud);
+    renderer_->set_cloud(*cloud);
     writer_ = std::make_unique<vulkan::ReplayFrameWriter>(*renderer_, options);
   }
 
   // What the renderer starts with: nothing for a watched directory, else the map (read
-  // once: replay's collision map when it has one), voxel-downsampled when asked, as
-  // load_point_cloud would.
-  static render::PointCloud drawn_cloud(const ReplayRenderFlags& f) {
-    if (f.watched_dir) return {};
-    if (!f.loaded) return render::load_point_cloud(f.cloud, {f.voxel});
-    return f.voxel > 0.0f ? render::voxel_downsample(*f.loaded, f.voxel) : *f.loaded;
+  // once: replay's collision map when it has one, shared rather than copied),
+  // voxel-downsampled when asked, as load_point_cloud would.
+  static std::shared_ptr<const render::PointCloud> drawn_cloud(const ReplayRenderFlags& f) {
+    if (f.watched_dir) return std::make_shared<const render::PointCloud>();
+    if (!f.loaded) return std::make_shared<const render::PointCloud>(render::load_point_cloud(f.cloud, {f.voxel}));
+    if (f.voxel > 0.0f) return std::make_shared<const render::PointCloud>(render::voxel_downsample(*f.loaded, f.voxel));
+    return f.loaded;
   }
 
   // For --watch (handloco/vulkan/live_map.hpp), which swaps the clouds it draws.

@@ -33,7 +33,7 @@ LabelledDataset data_of(std::string_view feature_set, const std::vector<std::pai
   LabelledDataset data;
   data.feature_set = std::string(feature_set);
   data.classes = {"fist", "pointing", "unknown"};
-  std::vector<float> values, flexions;
+  std::vector<float> values;
   std::vector<float> scratch(extractor.width());
   for (const auto& [family, label] : families) {
     for (int i = 0; i < per_family; ++i) {
@@ -42,15 +42,12 @@ LabelledDataset data_of(std::string_view feature_set, const std::vector<std::pai
       const HandFrame frame = hand_of(pose);
       if (extractor.extract(frame, scratch.data()) != FeatureStatus::Ok) continue;
       values.insert(values.end(), scratch.begin(), scratch.end());
-      const auto flexion = long_finger_flexion(frame);
-      flexions.insert(flexions.end(), flexion->whole.begin(), flexion->whole.end());
-      flexions.insert(flexions.end(), flexion->middle_joint.begin(), flexion->middle_joint.end());
+      data.finger_flexion.push_back(long_finger_flexion(frame));
       data.labels.push_back(label);
     }
   }
   const auto n = static_cast<Eigen::Index>(data.labels.size());
   data.features = Eigen::Map<Eigen::MatrixXf>(values.data(), static_cast<Eigen::Index>(extractor.width()), n);
-  data.finger_flexion = Eigen::Map<Eigen::Matrix<float, 8, Eigen::Dynamic>>(flexions.data(), 8, n);
   return data;
 }
 
@@ -156,7 +153,7 @@ TEST(SafeguardEvaluation, ThePipesFiguresCountTheVetoesAndTheMlpsStandBeside) {
   both.ood_gate = &gate;
   EXPECT_THROW(evaluate_model(model, data, 0.9, both), std::invalid_argument);
   LabelledDataset no_flexion = data;
-  no_flexion.finger_flexion.resize(8, 0);
+  no_flexion.finger_flexion.clear();
   EXPECT_THROW(evaluate_model(model, no_flexion, 0.9, interlock), std::invalid_argument);
 }
 

@@ -1,7 +1,6 @@
 #include "handloco/learn/dataset.hpp"
 
 #include <algorithm>
-#include <limits>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -93,13 +92,6 @@ nlohmann::json per_class_json(const std::vector<std::string>& classes, const std
   return j;
 }
 
-// A frame's eight interlock figures (LabelledDataset::finger_flexion's rows), NaN where unreadable.
-void append_flexion(const std::optional<FingerFlexion>& flexion, std::vector<float>& out) {
-  constexpr float kUnreadable = std::numeric_limits<float>::quiet_NaN();
-  for (std::size_t f = 0; f < 4; ++f) out.push_back(flexion ? flexion->whole[f] : kUnreadable);
-  for (std::size_t f = 0; f < 4; ++f) out.push_back(flexion ? flexion->middle_joint[f] : kUnreadable);
-}
-
 nlohmann::json unusable_json(const std::array<std::int64_t, 4>& by_status) {
   nlohmann::json j = nlohmann::json::object();
   for (std::size_t s = 1; s < kStatusCount; ++s) {
@@ -143,7 +135,6 @@ LabelledDataset load_labelled_dataset(std::span<const std::filesystem::path> fil
   const std::size_t width = extractor.width();
   std::vector<float> values;  // column after column; becomes `features` at the end
   std::vector<float> scratch(width);
-  std::vector<float> flexions;  // eight per used frame; becomes `finger_flexion`
 
   for (const std::filesystem::path& path : files) {
     CaptureReader reader(path);
@@ -182,7 +173,7 @@ LabelledDataset load_labelled_dataset(std::span<const std::filesystem::path> fil
       ++stats.frames_per_class[static_cast<std::size_t>(label)];
       data.labels.push_back(label);
       values.insert(values.end(), scratch.begin(), scratch.end());
-      append_flexion(long_finger_flexion(row.frame), flexions);
+      data.finger_flexion.push_back(long_finger_flexion(row.frame));
     }
     if (extractor.info().needs_orientations && saw_active && !saw_orientation) {
       throw InputError(stats.file, 0,
@@ -195,8 +186,6 @@ LabelledDataset load_labelled_dataset(std::span<const std::filesystem::path> fil
   }
   data.features = Eigen::Map<const Eigen::MatrixXf>(values.data(), static_cast<Eigen::Index>(width),
                                                     static_cast<Eigen::Index>(data.labels.size()));
-  data.finger_flexion = Eigen::Map<const Eigen::Matrix<float, 8, Eigen::Dynamic>>(
-      flexions.data(), 8, static_cast<Eigen::Index>(data.labels.size()));
   return data;
 }
 

@@ -1,7 +1,6 @@
 #include "handloco/learn/evaluation.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <stdexcept>
 #include <vector>
 
@@ -37,15 +36,9 @@ class FiguresCounter {
 };
 
 InterlockVerdict verdict_of(const LabelledDataset& data, std::size_t frame, const InterlockParams& params) {
-  FingerFlexion flexion;
-  const auto column = static_cast<Eigen::Index>(frame);
-  for (std::size_t f = 0; f < 4; ++f) {
-    flexion.whole[f] = data.finger_flexion(static_cast<Eigen::Index>(f), column);
-    flexion.middle_joint[f] = data.finger_flexion(static_cast<Eigen::Index>(f + 4), column);
-    // As the pipe: unreadable, no motion.
-    if (std::isnan(flexion.whole[f]) || std::isnan(flexion.middle_joint[f])) return InterlockVerdict{false, false};
-  }
-  return interlock_verdict(flexion, params);
+  const std::optional<FingerFlexion>& flexion = data.finger_flexion[frame];
+  if (!flexion) return InterlockVerdict{false, false};  // as the pipe: unreadable, no motion
+  return interlock_verdict(*flexion, params);
 }
 
 }  // namespace
@@ -61,7 +54,7 @@ ModelEvaluation evaluate_model(const GestureModel& model, const LabelledDataset&
   if (guarded && (fist < 0 || pointing < 0 || unknown < 0)) {
     throw std::invalid_argument("evaluate_model: a safeguard needs the fist, pointing and unknown classes");
   }
-  if (safeguard.interlock && data.finger_flexion.cols() != static_cast<Eigen::Index>(data.frames())) {
+  if (safeguard.interlock && data.finger_flexion.size() != data.frames()) {
     throw std::invalid_argument("evaluate_model: the data set carries no finger flexion for the interlock");
   }
   const auto is_motion = [&](int c) { return c == fist || c == pointing; };

@@ -14,12 +14,14 @@
 #include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "handloco/pipe/features.hpp"
+#include "handloco/pipe/interlock.hpp"
 
 namespace handloco {
 
@@ -54,10 +56,9 @@ struct LabelledDataset {
   Eigen::MatrixXf features;  // feature width x frames, one column per used frame
   std::vector<int> labels;   // a class index per column
   // Per column, what the interlock sees of the frame beside what the MLP sees
-  // (interlock.hpp's long_finger_flexion, from the joints' positions): rows 0-3
-  // the whole flexion of index, middle, ring and little, rows 4-7 their middle
-  // joints'; NaN where it cannot be read.
-  Eigen::Matrix<float, 8, Eigen::Dynamic> finger_flexion;
+  // (interlock.hpp's long_finger_flexion, from the joints' positions); nullopt
+  // where it cannot be read.
+  std::vector<std::optional<FingerFlexion>> finger_flexion;
   std::vector<DatasetFileStats> files;
 
   std::size_t frames() const { return labels.size(); }

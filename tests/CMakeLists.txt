@@ -50,6 +50,10 @@ endif()
 if(HANDLOCO_WITH_RENDER)
   add_subdirectory(render)
 endif()
+# The Windows build's test harness (cmake/windows/wine-run).
+if(CMAKE_CROSSCOMPILING)
+  add_subdirectory(windows)
+endif()
 # The native builds' xr tests are added by xr/ (tests/xr); the Windows build's run under Wine.
 if(HANDLOCO_WITH_XR AND CMAKE_CROSSCOMPILING)
   add_subdirectory(xr/windows)

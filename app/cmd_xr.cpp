@@ -74,12 +74,15 @@ void add_xr_command(CLI::App& app, Action& action) {
       const GestureModel model = load_model(options->model);
       // A watched directory has no map yet: the watch brings each one (handloco/vulkan/live_map.hpp).
       const bool watched_dir = watched_directory(map, options->watch);
+      std::shared_ptr<const render::PointCloud> map_cloud;
       if (map_given && !watched_dir) {
-        const CollisionMap collision = load_collision_map(map);
+        // Read once: the collision index and, with graphics, the eye renderer share it.
+        map_cloud = std::make_shared<const render::PointCloud>(render::load_point_cloud(map));
+        const CollisionMap collision = index_collision_map(*map_cloud, map);
         options->collision_map = collision.index;
         std::cout << "xr: " << describe(collision, map, options->pipeline.collision.enabled) << '\n';
       }
-      const xr::XrAppResult result = xr::run_xr_app(model, *options);
+      const xr::XrAppResult result = xr::run_xr_app(model, *options, std::move(map_cloud));
       std::cout << "xr: " << result.frames << " frames from '" << result.runtime << "' -> "
                 << (options->out_dir / "trajectory.csv").string() << ", "
                 << (options->out_dir / "summary.json").string() << '\n';

@@ -46,12 +46,6 @@ inline CollisionMap index_collision_map(const render::PointCloud& cloud, const s
   return map;
 }
 
-// Loads `path` (PLY or PCD) and indexes its points. A malformed file is the
-// loader's InputError (file:line: what); a file without points is one too.
-inline CollisionMap load_collision_map(const std::filesystem::path& path) {
-  return index_collision_map(render::load_point_cloud(path), path);
-}
-
 // The log line for a loaded map: "map F: N points, indexed in S s" (and whether collision is off).
 inline std::string describe(const CollisionMap& map, const std::filesystem::path& path, bool collision_enabled) {
   return "map " + path.string() + ": " + std::to_string(map.index->size()) + " points, indexed in " +

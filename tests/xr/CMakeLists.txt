@@ -65,5 +65,5 @@ handloco_xr_test(test_replay_aim SOURCES test_replay_aim.cpp test_replay_vulkan_
 
 # The real `handloco xr` with graphics: the renderer on the device the replay
 # runtime makes (XR_KHR_vulkan_enable2), both validation layers, a golden frame.
-handloco_xr_test(test_xr_graphics SOURCES test_xr_graphics.cpp xr_run.cpp LIBS handloco::core handloco_test_support
+handloco_xr_test(test_xr_graphics SOURCES test_xr_graphics.cpp xr_run.cpp LIBS handloco::core handloco::render handloco_test_support
   NEEDS handloco handloco_replay_runtime TIMEOUT 300 SERIAL)

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "handloco/io/png.hpp"
+#include "handloco/render/cloud_loader.hpp"
 #include "support/png_reader.hpp"
 #include "xr_app_support.hpp"
 
@@ -70,6 +71,11 @@ TEST(XrGraphics, DrawsEveryFrameOnTheRuntimesVulkanDeviceWithBothValidationLayer
   EXPECT_EQ(count(r.result.err, "Vulkan validation"), 0u) << r.result.err;
   EXPECT_NE(r.result.out.find("xr: 1350 frames drawn on llvmpipe"), std::string::npos) << r.result.out;
   EXPECT_NE(r.result.err.find("eye images 96x64 x 2 layers, VkFormat 43"), std::string::npos) << r.result.err;  // R8G8B8A8_SRGB
+  // The eye renderer draws the copy of the map the collision index was built from (app/cmd_xr.cpp
+  // reads it once), downsampled in memory: the same points the loader gives at that voxel size.
+  const std::size_t voxelized = handloco::render::load_point_cloud(kScene, {0.05f}).size();
+  EXPECT_NE(r.result.err.find("handloco xr: drawing " + std::to_string(voxelized) + " points on"), std::string::npos)
+      << voxelized << '\n' << r.result.err;
   for (int k = 0; k < 1350; k += 300) {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%06d.png", k);

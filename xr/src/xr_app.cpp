@@ -175,7 +175,8 @@ struct FrameTimes {
 
 }  // namespace
 
-XrAppResult run_xr_app(const GestureModel& model, const XrAppOptions& options) {
+XrAppResult run_xr_app(const GestureModel& model, const XrAppOptions& options,
+                       std::shared_ptr<const render::PointCloud> cloud) {
   Pipeline pipeline(model, options.model.string(), options.pipeline, Pose{}, options.collision_map);
   std::error_code error;
   std::filesystem::create_directories(options.out_dir, error);
@@ -191,10 +192,11 @@ XrAppResult run_xr_app(const GestureModel& model, const XrAppOptions& options) {
   // destroyed after it (declared outside the session's scope).
   std::optional<EyeRenderer> graphics;
   if (!instance.headless()) {
-    graphics.emplace(instance, options);
+    graphics.emplace(instance, options, std::move(cloud));  // drawn, then let go
     result.graphics = graphics->device_name();
     std::cerr << "handloco xr: drawing " << graphics->points() << " points on " << result.graphics << '\n';
   }
+  cloud.reset();  // headless: nothing draws it
   std::optional<CaptureWriter> recording;
   // --watch: the map follows the file or directory (live_map.hpp); a watched file is
   // loaded already (the renderer's and the collision map), a directory starts empty.

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "handloco/render/cloud_loader.hpp"
+#include "handloco/render/point_cloud.hpp"
+#include "handloco/render/voxel_downsample.hpp"
 #include "handloco/vulkan/external_device.hpp"
 #include "handloco/vulkan/hand_overlay.hpp"
 #include "handloco/vulkan/target_marker.hpp"
@@ -80,7 +82,9 @@ EyeImageSize recommended_eye_size(const Instance& instance) {
   return size;
 }
 
-EyeRenderer::EyeRenderer(const Instance& instance, const XrAppOptions& options) : options_(options) {
+EyeRenderer::EyeRenderer(const Instance& instance, const XrAppOptions& options,
+                         std::shared_ptr<const render::PointCloud> cloud)
+    : options_(options) {
   vulkan::RendererOptions renderer_options;
   renderer_options.device_hooks = runtime_device_hooks(instance);
   renderer_options.validation = options.vk_validation;
@@ -92,7 +96,11 @@ EyeRenderer::EyeRenderer(const Instance& instance, const XrAppOptions& options) 
   renderer_ = std::make_unique<vulkan::Renderer>(renderer_options);
   // A watched directory starts as an empty world: its maps come from the watch (live_map.hpp).
   const bool watched_dir = options.watch && std::filesystem::is_directory(options.cloud);
-  if (!options.cloud.empty() && !watched_dir) {
+  if (cloud && options.voxel_m > 0.0f) {
+    renderer_->set_cloud(render::voxel_downsample(*cloud, options.voxel_m));
+  } else if (cloud) {
+    renderer_->set_cloud(*cloud);
+  } else if (!options.cloud.empty() && !watched_dir) {
     renderer_->set_cloud(render::load_point_cloud(options.cloud, {options.voxel_m}));
   }
 }

@@ -49,9 +49,11 @@ std::string prompt_text(const LabelCue& cue);
 
 class EyeRenderer {
  public:
-  // Creates the renderer through the runtime and loads options.cloud (if any). Throws
-  // InputError for a bad cloud file, vulkan::VulkanUnavailable, XrError.
-  EyeRenderer(const Instance& instance, const XrAppOptions& options);
+  // Creates the renderer through the runtime and draws `cloud`, voxel-downsampled in memory
+  // as the loader would, or, when null, loads options.cloud (if any). Throws InputError
+  // for a bad cloud file, vulkan::VulkanUnavailable, XrError.
+  EyeRenderer(const Instance& instance, const XrAppOptions& options,
+              std::shared_ptr<const render::PointCloud> cloud = nullptr);
 
   XrGraphicsBindingVulkan2KHR binding() const;
   std::string device_name() const { return renderer_->device_name(); }

@@ -17,6 +17,10 @@
 #include "handloco/pipe/model_file.hpp"
 #include "handloco/pipe/pipeline.hpp"
 
+namespace handloco::render {
+struct PointCloud;
+}
+
 namespace handloco::xr {
 
 struct XrAppOptions {
@@ -69,6 +73,10 @@ struct XrAppResult {
 
 // Runs until the session exits. Throws InputError for bad files and XrError
 // (a std::runtime_error naming the call and source location) for a failed XR call.
-XrAppResult run_xr_app(const GestureModel& model, const XrAppOptions& options);
+// `cloud`: options.cloud as the caller already read it (whole, before voxel_m), so a map it
+// also collides with is read once; the eye renderer draws it and lets it go (a headless
+// session drops it). Null: the eye renderer reads options.cloud itself.
+XrAppResult run_xr_app(const GestureModel& model, const XrAppOptions& options,
+                       std::shared_ptr<const render::PointCloud> cloud = nullptr);
 
 }  // namespace handloco::xr

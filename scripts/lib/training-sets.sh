@@ -28,6 +28,12 @@ synthesize_training_sets() {
   "$handloco" synth --frames 3000 --seed 26 --depth-noise 0.01 --families knuckles-bent --out train-knuckles.capture.csv
   "$handloco" synth --frames 3000 --seed 27 --depth-noise 0.01 --depth-compression 0.5 --families knuckles-bent \
     --out train-knuckles-compressed.capture.csv
+  # Second draws of the two compressed-depth sets (the default mix, the knuckle-bent
+  # hands), for the position model: with one draw of each its real ASL S and its false
+  # motions turned on the training seed (assets/models/README.md, "Seed spread").
+  "$handloco" synth --frames 5000 --seed 28 --depth-noise 0.01 --depth-compression 0.5 --out train-compressed.capture.csv
+  "$handloco" synth --frames 3000 --seed 29 --depth-noise 0.01 --depth-compression 0.5 --families knuckles-bent \
+    --out train-knuckles-compressed-2.capture.csv
 }
 
 training_sets() {
@@ -37,8 +43,10 @@ training_sets() {
   else
     # The position model reads only the 21 positions, which the derived sets leave as
     # drawn: to it train-derived would be a second depth-noise set (left out) and
-    # train-derived-compressed a compressed-depth one; with it, the knuckle-bent hands.
+    # train-derived-compressed a compressed-depth one; with it, the knuckle-bent hands and
+    # the second draws of both compressed sets.
     sets+=" train-derived-compressed.capture.csv train-knuckles.capture.csv train-knuckles-compressed.capture.csv"
+    sets+=" train-compressed.capture.csv train-knuckles-compressed-2.capture.csv"
   fi
   echo "$sets"
 }

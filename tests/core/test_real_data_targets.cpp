@@ -5,8 +5,8 @@
 // >= 97 % and at most 0.5 % of real unknown frames read as motion at argmax,
 // none at the enter probability) where they meet them today, so that CI
 // catches a model or a pipe change that loses what was won. Where a model
-// misses a target today (the position model's accuracy on ASL, letters under
-// 90 %) the figures are printed, not asserted: issue 13 is open for them.
+// misses a target today (letters under 90 %: Z for both models) the figures
+// are printed, not asserted: issue 13 is open for them.
 // Skipped when ../shared is absent.
 //   ctest --test-dir build/<dir> -R RealDataTargets -V
 
@@ -114,14 +114,15 @@ TEST(RealDataTargets, ThePoseModelOnRealAslHandsThroughTheConverter) {
   // Not yet met (issue 13): every letter >= 90 % (Z 182 of 403 at 0.9). Printed above.
 }
 
-TEST(RealDataTargets, ThePositionModelOnRealAslHandsIsReported) {
+TEST(RealDataTargets, ThePositionModelOnRealAslHands) {
   HANDLOCO_REQUIRE_SHARED(kAsl);
-  // Accuracy (96.73 %, target 97 %) is not met yet (issue 13): printed for the
-  // log; the set must at least be read whole.
   const Scores s = score("gesture-position.json", asl_capture(false));
   EXPECT_EQ(s.point.still_frames + s.point.motion_frames, 8480);
-  // Issue 13's argmax target (none of 5,658 behind the interlock, 2 of the MLP
-  // alone): at most 0.5 % of real unknown frames read as motion; and none at 0.9.
+  // Issue 13's targets this model meets since it trains on two draws of compressed
+  // depth and knuckle-bent hands (scripts/lib/training-sets.sh): accuracy >= 97 %
+  // (98.12 %), at most 0.5 % of real unknown frames read as motion at argmax
+  // (none of 5,658), and none at 0.9. Not yet met: Z (250 of 403). Printed above.
+  EXPECT_GE(s.accuracy, kAslAccuracyTarget);
   EXPECT_LE(s.unknown_as_motion, 0.005);
   EXPECT_EQ(s.point.false_motions, 0);
   EXPECT_LE(s.point.misses, s.mlp_point.misses + s.point.motion_frames / 100);

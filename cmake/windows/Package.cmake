@@ -14,6 +14,15 @@ if(HANDLOCO_WITH_XR)
   # replay runtime in a folder of its own, its manifest naming the DLL beside it, so the
   # package tries the live path without a headset from wherever it is unpacked.
   install(FILES ${HANDLOCO_WINDOWS_OPENXR_LOADER_DLL} DESTINATION . COMPONENT package)
+  # CPACK_STRIP_FILES strips only what install(TARGETS) installs; the loader is a file built
+  # by its own project (OpenXRLoader.cmake) with its debug info: 3.7 MB, stripped about 1 MB.
+  install(CODE "if(CMAKE_INSTALL_DO_STRIP)
+      execute_process(COMMAND \"${CMAKE_STRIP}\" \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/openxr_loader.dll\"
+        RESULT_VARIABLE code)
+      if(NOT code EQUAL 0)
+        message(FATAL_ERROR \"cannot strip openxr_loader.dll\")
+      endif()
+    endif()" COMPONENT package)
   install(TARGETS handloco_replay_runtime LIBRARY DESTINATION replay-runtime COMPONENT package)  # a MODULE: LIBRARY
   install(FILES ${PROJECT_BINARY_DIR}/xr/replay_runtime/handloco_replay_runtime.json DESTINATION replay-runtime
     COMPONENT package)

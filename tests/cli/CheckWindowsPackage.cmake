@@ -48,6 +48,15 @@ function(check_imports binary)
 endfunction()
 check_imports(${unpacked}/handloco.exe handloco)
 set(dlls ${imports_of_handloco})
+# Shipped stripped: the debug info stays in the build tree (CPACK_STRIP_FILES, and the loader's
+# own step in Package.cmake).
+file(GLOB_RECURSE binaries ${unpacked}/*.exe ${unpacked}/*.dll)
+foreach(binary IN LISTS binaries)
+  execute_process(COMMAND ${OBJDUMP} -h ${binary} OUTPUT_VARIABLE sections RESULT_VARIABLE code)
+  if(NOT code EQUAL 0 OR sections MATCHES "[.]debug_")
+    message(FATAL_ERROR "${binary} is not stripped (objdump -h, exit ${code}):\n${sections}")
+  endif()
+endforeach()
 
 execute_process(COMMAND ${EMULATOR} handloco.exe --help WORKING_DIRECTORY ${unpacked}
   RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)

@@ -10,7 +10,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
-#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -18,8 +17,10 @@
 #include "handloco/learn/backprop.hpp"
 #include "handloco/pipe/cpu_kernels.hpp"
 #include "handloco/pipe/mlp.hpp"
+#include "support/random_network.hpp"
 
 using namespace handloco;
+using handloco::test::random_inputs;
 
 namespace {
 
@@ -43,29 +44,7 @@ class ScopedKernels {
 
 // The reference network's shape (168 -> 128 -> 64 -> 3), He-like random weights.
 std::vector<DenseLayer> reference_layers(unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<float> normal(0.0f, 1.0f);
-  const std::vector<Eigen::Index> sizes{168, 128, 64, 3};
-  std::vector<DenseLayer> layers;
-  for (std::size_t i = 0; i + 1 < sizes.size(); ++i) {
-    DenseLayer layer;
-    layer.weights.resize(sizes[i + 1], sizes[i]);
-    const float scale = std::sqrt(2.0f / static_cast<float>(sizes[i]));
-    for (Eigen::Index k = 0; k < layer.weights.size(); ++k) layer.weights.data()[k] = scale * normal(rng);
-    layer.bias.resize(sizes[i + 1]);
-    for (Eigen::Index k = 0; k < layer.bias.size(); ++k) layer.bias[k] = 0.1f * normal(rng);
-    layer.activation = i + 2 == sizes.size() ? Activation::Softmax : Activation::ReLU;
-    layers.push_back(std::move(layer));
-  }
-  return layers;
-}
-
-Eigen::MatrixXf random_inputs(Eigen::Index rows, Eigen::Index cols, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<float> normal(0.0f, 1.0f);
-  Eigen::MatrixXf x(rows, cols);
-  for (Eigen::Index k = 0; k < x.size(); ++k) x.data()[k] = normal(rng);
-  return x;
+  return test::random_layers({168, 128, 64, 3}, Activation::Softmax, seed, std::sqrt(2.0f));
 }
 
 Eigen::MatrixXf forward_each(const Mlp& mlp, const Eigen::MatrixXf& x) {

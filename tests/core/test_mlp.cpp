@@ -10,15 +10,17 @@
 #include <cstdlib>
 #include <iostream>
 #include <new>
-#include <random>
 #include <stdexcept>
 #include <vector>
 
 #include "handloco/pipe/mlp.hpp"
 #include "handloco/pipe/model_file.hpp"
 #include "support/allocation_counter.hpp"
+#include "support/random_network.hpp"
 
 using handloco::test::AllocationCounter;
+using handloco::test::random_inputs;
+using handloco::test::random_layers;
 
 namespace handloco {
 namespace {
@@ -117,23 +119,6 @@ TEST(Mlp, InputAndOutputMayAlias) {
 
 // ---------------------------------------------------------------- reference
 
-std::vector<DenseLayer> random_layers(const std::vector<int>& sizes, Activation last, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<float> normal(0.0f, 1.0f);
-  std::vector<DenseLayer> layers;
-  for (std::size_t i = 0; i + 1 < sizes.size(); ++i) {
-    DenseLayer l;
-    l.weights.resize(sizes[i + 1], sizes[i]);
-    const float scale = 1.0f / std::sqrt(static_cast<float>(sizes[i]));
-    for (Eigen::Index k = 0; k < l.weights.size(); ++k) l.weights.data()[k] = scale * normal(rng);
-    l.bias.resize(sizes[i + 1]);
-    for (Eigen::Index k = 0; k < l.bias.size(); ++k) l.bias[k] = 0.1f * normal(rng);
-    l.activation = i + 2 == sizes.size() ? last : Activation::ReLU;
-    layers.push_back(std::move(l));
-  }
-  return layers;
-}
-
 // The textbook loops in double: no Eigen products, no shortcuts.
 std::vector<double> reference_forward(const std::vector<DenseLayer>& layers,
                                       const std::vector<double>& input) {
@@ -158,14 +143,6 @@ std::vector<double> reference_forward(const std::vector<DenseLayer>& layers,
     x = std::move(y);
   }
   return x;
-}
-
-Eigen::MatrixXf random_inputs(Eigen::Index rows, Eigen::Index cols, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<float> normal(0.0f, 1.0f);
-  Eigen::MatrixXf m(rows, cols);
-  for (Eigen::Index k = 0; k < m.size(); ++k) m.data()[k] = normal(rng);
-  return m;
 }
 
 TEST(Mlp, MatchesDoublePrecisionReference) {

@@ -15,7 +15,7 @@ if(HANDLOCO_WITH_XR)
   # package tries the live path without a headset from wherever it is unpacked.
   install(FILES ${HANDLOCO_WINDOWS_OPENXR_LOADER_DLL} DESTINATION . COMPONENT package)
   # CPACK_STRIP_FILES strips only what install(TARGETS) installs; the loader is a file built
-  # by its own project (OpenXRLoader.cmake) with its debug info: 3.7 MB, stripped about 1 MB.
+  # by its own project (OpenXRLoader.cmake) with its debug info: 3.7 MB, 1.6 MB stripped.
   install(CODE "if(CMAKE_INSTALL_DO_STRIP)
       execute_process(COMMAND \"${CMAKE_STRIP}\" \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/openxr_loader.dll\"
         RESULT_VARIABLE code)

@@ -30,7 +30,7 @@ synthesize_training_sets() {
     --out train-knuckles-compressed.capture.csv
   # Second draws of the two compressed-depth sets (the default mix, the knuckle-bent
   # hands), for the position model: with one draw of each its real ASL S and its false
-  # motions turned on the training seed (assets/models/README.md, "Seed spread").
+  # motions turned on the training seed (assets/models/README.md, "How much one training varies").
   "$handloco" synth --frames 5000 --seed 28 --depth-noise 0.01 --depth-compression 0.5 --out train-compressed.capture.csv
   "$handloco" synth --frames 3000 --seed 29 --depth-noise 0.01 --depth-compression 0.5 --families knuckles-bent \
     --out train-knuckles-compressed-2.capture.csv

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstddef>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "handloco/pipe/mlp.hpp"
@@ -14,7 +15,7 @@
 namespace handloco::test {
 
 // Layers of `sizes` (inputs first), ReLU between and `last` at the end: weights
-// normal with standard deviation gain / sqrt(inputs) (gain sqrt(2): He's), biases 0.1.
+// normal with standard deviation gain / sqrt(inputs) (gain sqrt(2): He's), biases with 0.1.
 inline std::vector<DenseLayer> random_layers(const std::vector<Eigen::Index>& sizes, Activation last, unsigned seed,
                                              float gain = 1.0f) {
   std::mt19937 rng(seed);

@@ -141,8 +141,7 @@ class ReplayRender {
   static std::shared_ptr<const render::PointCloud> drawn_cloud(const ReplayRenderFlags& f) {
     if (f.watched_dir) return std::make_shared<const render::PointCloud>();
     if (!f.loaded) return std::make_shared<const render::PointCloud>(render::load_point_cloud(f.cloud, {f.voxel}));
-    if (f.voxel > 0.0f) return std::make_shared<const render::PointCloud>(render::voxel_downsample(*f.loaded, f.voxel));
-    return f.loaded;
+    return render::voxel_downsampled(f.loaded, f.voxel);
   }
 
   // For --watch (handloco/vulkan/live_map.hpp), which swaps the clouds it draws.

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -16,6 +17,11 @@ namespace {
 constexpr int kAxisBits = 21;
 constexpr std::int64_t kAxisVoxels = std::int64_t{1} << kAxisBits;
 }  // namespace
+
+std::shared_ptr<const PointCloud> voxel_downsampled(std::shared_ptr<const PointCloud> cloud, float voxel_size) {
+  if (!(voxel_size > 0.0f)) return cloud;
+  return std::make_shared<const PointCloud>(voxel_downsample(*cloud, voxel_size));
+}
 
 PointCloud voxel_downsample(const PointCloud& cloud, float voxel_size) {
   if (!(voxel_size > 0.0f) || !std::isfinite(voxel_size)) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <stdexcept>
 
 #include "cloud_test_support.hpp"
@@ -74,6 +75,10 @@ TEST(VoxelDownsample, AsALoadOption) {
   write_ply(cloud, dir / "c.ply");
   const PointCloud loaded = load_point_cloud(dir / "c.ply", {1.0f});
   EXPECT_TRUE(test::same_cloud(loaded, voxel_downsample(cloud, 1.0f)));
+  // A cloud read whole, thinned the same way afterwards; without a voxel size, the same cloud.
+  const auto whole = std::make_shared<const PointCloud>(load_point_cloud(dir / "c.ply"));
+  EXPECT_TRUE(test::same_cloud(*voxel_downsampled(whole, 1.0f), loaded));
+  EXPECT_EQ(voxel_downsampled(whole, 0.0f), whole);
 }
 
 }  // namespace

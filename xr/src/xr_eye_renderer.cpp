@@ -4,7 +4,9 @@
 #include <filesystem>
 #include <cmath>
 #include <iostream>
+#include <memory>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "handloco/render/cloud_loader.hpp"
@@ -96,10 +98,8 @@ EyeRenderer::EyeRenderer(const Instance& instance, const XrAppOptions& options,
   renderer_ = std::make_unique<vulkan::Renderer>(renderer_options);
   // A watched directory starts as an empty world: its maps come from the watch (live_map.hpp).
   const bool watched_dir = options.watch && std::filesystem::is_directory(options.cloud);
-  if (cloud && options.voxel_m > 0.0f) {
-    renderer_->set_cloud(render::voxel_downsample(*cloud, options.voxel_m));
-  } else if (cloud) {
-    renderer_->set_cloud(*cloud);
+  if (cloud) {
+    renderer_->set_cloud(*render::voxel_downsampled(std::move(cloud), options.voxel_m));
   } else if (!options.cloud.empty() && !watched_dir) {
     renderer_->set_cloud(render::load_point_cloud(options.cloud, {options.voxel_m}));
   }

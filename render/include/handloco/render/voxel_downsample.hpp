@@ -1,6 +1,8 @@
 #pragma once
 // Voxel-grid downsampling: one point per occupied voxel.
 
+#include <memory>
+
 #include "handloco/render/point_cloud.hpp"
 
 namespace handloco::render {
@@ -14,5 +16,10 @@ namespace handloco::render {
 // the same input gives the same bytes. Throws std::invalid_argument unless
 // voxel_size > 0 and the cloud spans fewer than 2^21 voxels per axis.
 PointCloud voxel_downsample(const PointCloud& cloud, float voxel_size);
+
+// A cloud already read whole as load_point_cloud(path, {voxel_size}) would give it:
+// voxel-downsampled when voxel_size > 0, else `cloud` itself (shared, not copied). For
+// a map read once and used twice (the collision index and the drawn copy).
+std::shared_ptr<const PointCloud> voxel_downsampled(std::shared_ptr<const PointCloud> cloud, float voxel_size);
 
 }  // namespace handloco::render

@@ -24,6 +24,7 @@ struct ImportCommandOptions {
   std::filesystem::path out;
   std::optional<Hand> hand;
   std::optional<double> aspect;
+  std::optional<double> depth_scale;
   bool derive_orientations = false;
 };
 
@@ -65,6 +66,11 @@ void add_import_command(CLI::App& app, Action& action) {
                   "1280 x 720)")
       ->check(CLI::PositiveNumber)
       ->option_text("H/W");
+  cmd->add_option("--depth-scale", options->depth_scale,
+                  "mediapipe-asl: multiply MediaPipe's relative depth by this (default 1; the set's bones are most "
+                  "rigid near 1.5: scripts/asl-depth-scale)")
+      ->check(CLI::PositiveNumber)
+      ->option_text("S");
   cmd->add_flag("--derive-orientations", options->derive_orientations,
                 "give joints without orientations those their positions imply (bone directions, the palm's "
                 "normal, the reference hand's twists: docs/importers.md), so the pose model can read a "
@@ -81,6 +87,7 @@ void add_import_command(CLI::App& app, Action& action) {
       ImportOptions import_options;
       import_options.hand = options->hand;
       import_options.aspect = options->aspect;
+      import_options.depth_scale = options->depth_scale;
       std::unique_ptr<ImportSource> source;
       try {
         source = open_import_source(options->format, options->in, import_options);

@@ -58,7 +58,8 @@ file(WRITE ${import_in}/two_rows.csv "1${coords},0,-60e-2\n2${coords},0,-75e-2\n
 file(WRITE ${import_in}/bad_label.csv "1${coords},0,-60e-2\n77${coords},0,-60e-2\n")
 file(WRITE ${import_in}/short_row.csv "1${coords},0,-60e-2\n0${coords},0,-60e-2\n1,0.5,0.5\n")
 file(WRITE ${import_in}/bad_number.csv "1${coords},0,-0.6x\n")
-cli_case(import_help EXIT 0 STDOUT "IN.*OUT.*--from.*--hand.*--aspect.*--derive-orientations" ARGS import --help)
+cli_case(import_help EXIT 0 STDOUT "IN.*OUT.*--from.*--hand.*--aspect.*--depth-scale.*--derive-orientations"
+  ARGS import --help)
 cli_case(import_missing_from EXIT 2 STDERR "--from" ARGS import ${import_in}/two_rows.csv <out>/x.capture.csv)
 cli_case(import_unknown_format EXIT 2 STDERR "--from" ARGS import --from csv ${import_in}/two_rows.csv <out>/x.capture.csv)
 cli_case(import_missing_out EXIT 2 STDERR "OUT" ARGS import --from mediapipe2d ${import_in}/two_rows.csv)
@@ -66,6 +67,8 @@ cli_case(import_hand_not_for_handpose EXIT 2 STDERR "--hand applies to the Media
   ARGS import --from handpose --hand left ${import_in} <out>/x.capture.csv)
 cli_case(import_aspect_not_for_2d EXIT 2 STDERR "--aspect applies to mediapipe-asl only"
   ARGS import --from mediapipe2d --aspect 0.75 ${import_in}/two_rows.csv <out>/x.capture.csv)
+cli_case(import_depth_scale_not_for_2d EXIT 2 STDERR "--depth-scale applies to mediapipe-asl only"
+  ARGS import --from mediapipe2d --depth-scale 1.5 ${import_in}/two_rows.csv <out>/x.capture.csv)
 cli_case(import_out_is_in EXIT 2 STDERR "OUT is the input file"
   ARGS import --from mediapipe2d ${import_in}/two_rows.csv ${import_in}/two_rows.csv)
 cli_case(import_missing_input EXIT 1 STDERR "no_such\\.csv: file does not exist"

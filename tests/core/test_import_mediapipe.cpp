@@ -163,6 +163,41 @@ TEST(ImportMediaPipe, AslAxesAspectAndScale) {
   EXPECT_FALSE(source.next(row));
 }
 
+TEST(ImportMediaPipe, AslDepthScaleMultipliesOnlyTheDepth) {
+  // Z = -z * depth scale before the hand is scaled; x and y are as at scale 1.
+  const auto import_row = [](double depth_scale) {
+    std::istringstream in(asl_header() + "\n" + asl_row("B") + "\n");
+    MediaPipeAslSource source(in, "asl.csv", Hand::Left, 0.5, depth_scale);
+    CaptureRow row;
+    EXPECT_TRUE(source.next(row));
+    return std::pair(row, *source.metadata().source);
+  };
+  const auto [plain, plain_source] = import_row(1.0);
+  const auto [deep, deep_source] = import_row(2.0);
+  // Each is scaled to the same wrist-middle_proximal length, by its own factor
+  // c: x and y change by c alone, z by 2 c.
+  for (Joint j : {Joint::IndexTip, Joint::LittleTip, Joint::ThumbTip, Joint::MiddleProximal}) {
+    const Vector3f a = plain.frame[j].position;
+    const Vector3f b = deep.frame[j].position;
+    ASSERT_GT(a.cwiseAbs().minCoeff(), 1e-3f) << static_cast<int>(j);
+    const float c = b.x() / a.x();
+    EXPECT_NEAR(b.y() / a.y(), c, 1e-4f) << static_cast<int>(j);
+    EXPECT_NEAR(b.z() / a.z(), 2.0f * c, 1e-4f) << static_cast<int>(j);
+  }
+  EXPECT_THAT(plain_source, HasSubstr("Z = -z (relative depth)"));
+  EXPECT_THAT(deep_source, HasSubstr("Z = -z * 2 (relative depth, rescaled)"));
+}
+
+TEST(ImportMediaPipe, AslBadDepthScaleIsRefused) {
+  std::istringstream in(asl_header() + "\n");
+  EXPECT_THROW(MediaPipeAslSource(in, "asl.csv", Hand::Left, kAslDefaultAspect, 0.0), std::invalid_argument);
+  std::istringstream in2(asl_header() + "\n");
+  EXPECT_THROW(MediaPipeAslSource(in2, "asl.csv", Hand::Left, kAslDefaultAspect, -1.5), std::invalid_argument);
+  ImportOptions options;
+  options.depth_scale = 1.5;
+  EXPECT_THROW(open_import_source(ImportFormat::MediaPipe2d, "k.csv", options), std::invalid_argument);
+}
+
 TEST(ImportMediaPipe, AslBadAspectIsRefused) {
   std::istringstream in(asl_header() + "\n");
   EXPECT_THROW(MediaPipeAslSource(in, "asl.csv", Hand::Left, 0.0), std::invalid_argument);
@@ -375,6 +410,67 @@ TEST(ImportMediaPipeReal, AslAspectDefaultFitsTheDataBetterThanFourByThree) {
               wide, four_three, square);
   EXPECT_LT(wide, four_three);
   EXPECT_LT(four_three, square);
+}
+
+// How much the finger bones' lengths vary over all frames, when imported with
+// this depth scale: the mean coefficient of variation of each bone's length
+// relative to the palm's summed edges. A real hand's bones keep their length,
+// so a depth scale that is off lengthens and shortens them as they turn
+// toward the camera and away (scripts/asl-depth-scale prints the whole scan).
+double bone_length_spread(const std::filesystem::path& path, double depth_scale) {
+  using J = Joint;
+  constexpr std::array<std::array<J, 2>, 8> kPalmEdges = {{{J::Wrist, J::ThumbMetacarpal},
+                                                           {J::Wrist, J::IndexProximal},
+                                                           {J::Wrist, J::MiddleProximal},
+                                                           {J::Wrist, J::RingProximal},
+                                                           {J::Wrist, J::LittleProximal},
+                                                           {J::IndexProximal, J::MiddleProximal},
+                                                           {J::MiddleProximal, J::RingProximal},
+                                                           {J::RingProximal, J::LittleProximal}}};
+  constexpr std::array<std::array<J, 4>, 5> kFingers = {{{J::ThumbMetacarpal, J::ThumbProximal, J::ThumbDistal, J::ThumbTip},
+                                                         {J::IndexProximal, J::IndexIntermediate, J::IndexDistal, J::IndexTip},
+                                                         {J::MiddleProximal, J::MiddleIntermediate, J::MiddleDistal, J::MiddleTip},
+                                                         {J::RingProximal, J::RingIntermediate, J::RingDistal, J::RingTip},
+                                                         {J::LittleProximal, J::LittleIntermediate, J::LittleDistal, J::LittleTip}}};
+  std::array<double, 15> sum{}, sum_sq{};
+  double frames = 0.0;
+  MediaPipeAslSource source(path, Hand::Left, kAslDefaultAspect, depth_scale);
+  CaptureRow row;
+  const auto length = [&](J a, J b) { return static_cast<double>((row.frame[a].position - row.frame[b].position).norm()); };
+  while (source.next(row)) {
+    double palm = 0.0;
+    for (const auto& [a, b] : kPalmEdges) palm += length(a, b);
+    std::size_t bone = 0;
+    for (const auto& finger : kFingers) {
+      for (std::size_t k = 0; k + 1 < finger.size(); ++k, ++bone) {
+        const double relative = length(finger[k], finger[k + 1]) / palm;
+        sum[bone] += relative;
+        sum_sq[bone] += relative * relative;
+      }
+    }
+    frames += 1.0;
+  }
+  double spread = 0.0;
+  for (std::size_t bone = 0; bone < sum.size(); ++bone) {
+    const double mean = sum[bone] / frames;
+    spread += std::sqrt(std::max(0.0, sum_sq[bone] / frames - mean * mean)) / mean;
+  }
+  return spread / static_cast<double>(sum.size());
+}
+
+TEST(ImportMediaPipeReal, AslDepthIsCompressedAgainstTheImageAxes) {
+  // What the card's "Z" and scripts/asl-depth-scale rest on: the set's bones
+  // are more nearly constant in length with MediaPipe's depth stretched by 1.5
+  // than as given, and stretching it by 3 is too far.
+  HANDLOCO_REQUIRE_SHARED(kAsl);
+  const auto path = test::shared_path(kAsl);
+  const double as_given = bone_length_spread(path, 1.0);
+  const double stretched = bone_length_spread(path, 1.5);
+  const double too_far = bone_length_spread(path, 3.0);
+  std::printf("ASL finger bone length spread (mean CV): depth scale 1 %.4f, 1.5 %.4f, 3 %.4f\n", as_given, stretched,
+              too_far);
+  EXPECT_LT(stretched, 0.9 * as_given);
+  EXPECT_LT(stretched, too_far);
 }
 
 TEST(ImportMediaPipeReal, EveryImportedFrameHasPositionFeatures) {

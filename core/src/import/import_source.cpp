@@ -51,12 +51,16 @@ std::unique_ptr<ImportSource> open_import_source(ImportFormat format, const std:
   if (options.aspect && format != ImportFormat::MediaPipeAsl) {
     throw std::invalid_argument("--aspect applies to mediapipe-asl only");
   }
+  if (options.depth_scale && format != ImportFormat::MediaPipeAsl) {
+    throw std::invalid_argument("--depth-scale applies to mediapipe-asl only");
+  }
   switch (format) {
     case ImportFormat::MediaPipe2d:
       return std::make_unique<MediaPipe2dSource>(in, options.hand.value_or(Hand::Right));
     case ImportFormat::MediaPipeAsl:
       return std::make_unique<MediaPipeAslSource>(in, options.hand.value_or(Hand::Left),
-                                                  options.aspect.value_or(kAslDefaultAspect));
+                                                  options.aspect.value_or(kAslDefaultAspect),
+                                                  options.depth_scale.value_or(kAslDefaultDepthScale));
     case ImportFormat::HandPose:
       return std::make_unique<HandPoseSource>(in);
     case ImportFormat::WebXrCsv:

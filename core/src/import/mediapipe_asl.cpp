@@ -24,9 +24,9 @@ std::string field_name(std::size_t field) {
   return std::string(1, "xyz"[(field - 2) % 3]) + std::to_string(landmark);
 }
 
-std::string format_aspect(double aspect) {
+std::string format_number(double value) {
   std::array<char, 32> buffer{};
-  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), aspect);
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
   return std::string(buffer.data(), result.ptr);
 }
 
@@ -42,23 +42,32 @@ std::optional<std::string_view> asl_letter_class(std::string_view letter) {
   }
 }
 
-MediaPipeAslSource::MediaPipeAslSource(const std::filesystem::path& path, Hand hand, double aspect)
-    : lines_(path), hand_(hand), aspect_(aspect) {
+MediaPipeAslSource::MediaPipeAslSource(const std::filesystem::path& path, Hand hand, double aspect,
+                                       double depth_scale)
+    : lines_(path), hand_(hand), aspect_(aspect), depth_scale_(depth_scale) {
   init();
 }
 
-MediaPipeAslSource::MediaPipeAslSource(std::istream& in, std::string display_name, Hand hand, double aspect)
-    : lines_(in, std::move(display_name)), hand_(hand), aspect_(aspect) {
+MediaPipeAslSource::MediaPipeAslSource(std::istream& in, std::string display_name, Hand hand, double aspect,
+                                       double depth_scale)
+    : lines_(in, std::move(display_name)), hand_(hand), aspect_(aspect), depth_scale_(depth_scale) {
   init();
 }
 
 void MediaPipeAslSource::init() {
   if (!(std::isfinite(aspect_) && aspect_ > 0.0)) {
-    throw std::invalid_argument("aspect (image height / width) must be a positive number, got " + format_aspect(aspect_));
+    throw std::invalid_argument("aspect (image height / width) must be a positive number, got " + format_number(aspect_));
   }
+  if (!(std::isfinite(depth_scale_) && depth_scale_ > 0.0)) {
+    throw std::invalid_argument("depth scale must be a positive number, got " + format_number(depth_scale_));
+  }
+  // At the default the source text stays as it was, so that captures imported before are unchanged.
+  const std::string depth = depth_scale_ == kAslDefaultDepthScale
+                                ? "Z = -z (relative depth)"
+                                : "Z = -z * " + format_number(depth_scale_) + " (relative depth, rescaled)";
   metadata_.source = "graudt ASL alphabet landmarks (MediaPipe 3-D, one signer): " +
                      utf8_of(path_from_utf8(lines_.display_name()).filename()) +
-                     "; X = x, Y = -y * " + format_aspect(aspect_) + " (image height / width), Z = -z (relative depth); " +
+                     "; X = x, Y = -y * " + format_number(aspect_) + " (image height / width), " + depth + "; " +
                      "hand " + std::string(hand_name(hand_)) +
                      "; wrist at the origin, scaled to a 0.095 m wrist-middle_proximal; letters: fist A M N S T, "
                      "pointing D Z, excluded E G L Q X, unknown the rest";
@@ -85,9 +94,9 @@ bool MediaPipeAslSource::next(CaptureRow& row) {
   const auto label = asl_letter_class(cells_[0]);
   if (!label) lines_.fail("field 1 (label): " + quote_cell(cells_[0]) + " is not a letter A-Z");
 
-  // Image x, y (down), z (away) -> OpenXR X = x, Y = -y * aspect, Z = -z.
+  // Image x, y (down), z (away) -> OpenXR X = x, Y = -y * aspect, Z = -z * depth scale.
   auto points = read_mediapipe_landmarks(lines_, cells_, 2, 3);
-  for (Eigen::Vector3d& p : points) p = Eigen::Vector3d(p.x(), -p.y() * aspect_, -p.z());
+  for (Eigen::Vector3d& p : points) p = Eigen::Vector3d(p.x(), -p.y() * aspect_, -p.z() * depth_scale_);
   mediapipe_capture_row(lines_, points, hand_, rows_ * kFramePeriodNs, *label, row);
   ++rows_;
   return true;

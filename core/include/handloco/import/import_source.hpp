@@ -47,6 +47,9 @@ struct ImportOptions {
   // mediapipe-asl only: image height / width, to undo MediaPipe's per-axis
   // normalisation; absent: the documented default.
   std::optional<double> aspect;
+  // mediapipe-asl only: z's factor (MediaPipe's relative depth against x);
+  // absent: 1.
+  std::optional<double> depth_scale;
 };
 
 // Opens `in` as `format`. Throws InputError for a missing or unreadable input

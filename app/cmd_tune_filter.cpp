@@ -1,6 +1,8 @@
 // handloco tune-filter: choose the gesture filter's parameters by measurement
 // on labelled captures (latency, false activations, flicker for a grid of
-// settings, against the raw per-frame classification).
+// settings, against the raw per-frame classification). The settings are
+// measured as the pipe runs them: with the config's interlock holding onsets
+// (on by default); the raw per-frame argmax is the reference design, without.
 
 #include <iomanip>
 #include <iostream>
@@ -53,8 +55,9 @@ void add_tune_filter_command(CLI::App& app, Action& action) {
   auto flags = std::make_shared<TuneFlags>();
   auto* cmd = app.add_subcommand("tune-filter",
                                  "Measure the gesture filter on labelled captures over a grid of settings "
-                                 "(activation latency, false activations, flicker vs raw per-frame argmax) and "
-                                 "name the best; writes every trial to --out as CSV");
+                                 "(activation latency, false activations, flicker vs raw per-frame argmax), with the "
+                                 "config's interlock holding onsets as the pipe does, and name the best; writes every "
+                                 "trial to --out as CSV");
   add_path_option(cmd, "--capture", flags->captures, "labelled capture CSV v1 (repeat for several sessions)")
       ->option_text("FILE... REQUIRED")
       ->required();
@@ -63,7 +66,9 @@ void add_tune_filter_command(CLI::App& app, Action& action) {
                   "`handloco synth --events` file of each capture, in the same order: latencies from the exact "
                   "onsets rather than from the first frame of each label")
       ->option_text("FILE...");
-  add_path_option(cmd, "--config", flags->config, "config JSON: the filter settings not swept, the frame gap")
+  add_path_option(cmd, "--config", flags->config,
+                  "config JSON: the filter settings not swept, the frame gap, the interlock (off: "
+                  "{\"interlock\": {\"enabled\": false}})")
       ->option_text("FILE (default: the built-in defaults)");
   cmd->add_option("--hand", flags->hand, "the hand whose rows are measured")
       ->check(CLI::IsMember({"left", "right"}, CLI::ignore_case))
@@ -74,14 +79,16 @@ void add_tune_filter_command(CLI::App& app, Action& action) {
       const PipelineParams base = flags->config.empty() ? default_config() : load_config(flags->config);
       const GestureModel model = load_model(flags->model);
       const auto sessions = classify_captures(flags->captures, model, *hand_from_name(CLI::detail::to_lower(flags->hand)),
-                                              base.untracked_wrist_is_low_confidence, flags->events);
+                                              base.untracked_wrist_is_low_confidence, flags->events, base.interlock);
       std::size_t frames = 0;
       for (const auto& s : sessions) frames += s.frames.size();
       if (frames == 0) throw InputError(flags->captures.front().string(), 0, "no frames of the " + flags->hand + " hand");
 
       GestureFilterParams raw_params = base.filter;
       raw_params.enabled = false;
-      const GestureMetricsSummary raw = measure_filter(sessions, raw_params, base.timing.max_frame_gap_ms);
+      // The reference design: per-frame argmax, no filter and no interlock.
+      const GestureMetricsSummary raw =
+          measure_filter(sessions, raw_params, base.timing.max_frame_gap_ms, /*apply_interlock=*/false);
       const GestureMetricsSummary configured = measure_filter(sessions, [&] {
         GestureFilterParams p = base.filter;
         p.enabled = true;
@@ -93,7 +100,8 @@ void add_tune_filter_command(CLI::App& app, Action& action) {
       for (const auto& t : trials) meeting += t.meets_targets ? 1 : 0;
 
       std::cout << "tune-filter: " << frames << " frames in " << sessions.size() << " capture(s); latency from "
-                << (flags->events.empty() ? "each label's first frame" : "the events' onsets") << "\n"
+                << (flags->events.empty() ? "each label's first frame" : "the events' onsets") << "; interlock "
+                << (base.interlock.enabled ? "on (it holds the filter's onsets)" : "off") << "\n"
                 << "  raw argmax:  " << describe(raw) << "\n"
                 << "  configured:  " << describe(configured) << "\n"
                 << "  " << meeting << " of " << trials.size() << " settings meet the targets (median <= 70 ms, "

@@ -7,14 +7,18 @@
 #include <cmath>
 #include <numeric>
 
+#include "handloco/io/capture_writer.hpp"
 #include "handloco/pipe/config.hpp"
 #include "handloco/pipe/interlock.hpp"
 #include "handloco/pipe/pipeline.hpp"
+#include "handloco/replay/filter_sweep.hpp"
+#include "handloco/replay/gesture_metrics.hpp"
 #include "handloco/synth/gestures.hpp"
 #include "handloco/synth/kinematics.hpp"
 #include "handloco/synth/random.hpp"
 #include "handloco/synth/reference_hand.hpp"
 #include "handloco/synth/skeleton.hpp"
+#include "support/test_output.hpp"
 
 namespace handloco {
 namespace {
@@ -217,6 +221,109 @@ TEST(Interlock, InThePipeAnOpenHandTheMlpCallsAFistStaysStill) {
     mode = bare.step(open).mode;
   }
   EXPECT_EQ(mode, Mode::Translation);  // without the interlock the MLP alone decides
+}
+
+TEST(Interlock, AMotionTheFilterResumesAfterATrackingGapIsNoNewOnset) {
+  // A fist under way, a frame without a usable hand (tracking lost), then the
+  // hand back with loose fingers: the filter resumes its fist, and the
+  // interlock, which checks onsets only, lets the motion go on (it held one
+  // frame here before: the resumption looked like an onset).
+  PipelineParams params = default_config();
+  params.hand = Hand::Right;
+  Pipeline pipe(always_fist(), "always-fist", params);
+  HandFrame fist = hand_of(synth::canonical_pose(Family::Fist));
+  HandFrame open = hand_of(synth::canonical_pose(Family::Open));
+  std::int64_t t = 0;
+  for (int i = 0; i < 20; ++i, t += 11'000'000LL) {
+    fist.t_ns = t;
+    pipe.step(fist);
+  }
+  ASSERT_EQ(pipe.last().mode, Mode::Translation);
+  HandFrame lost = fist;
+  lost.active = false;
+  lost.t_ns = t;
+  t += 11'000'000LL;
+  EXPECT_EQ(pipe.step(lost).filter_state, FilterState::Gated);
+  EXPECT_EQ(pipe.last().mode, Mode::Fixed);
+  open.t_ns = t;
+  EXPECT_EQ(pipe.step(open).mode, Mode::Translation);
+  EXPECT_FALSE(pipe.last().interlocked);
+
+  // An onset the interlock held stays held across the gap: open fingers, a
+  // gap, open fingers, while the MLP says fist throughout.
+  Pipeline held(always_fist(), "always-fist", params);
+  t = 0;
+  for (int i = 0; i < 20; ++i, t += 11'000'000LL) {
+    open.t_ns = t;
+    held.step(open);
+  }
+  ASSERT_TRUE(held.last().interlocked);
+  lost.t_ns = t;
+  t += 11'000'000LL;
+  held.step(lost);
+  open.t_ns = t;
+  EXPECT_EQ(held.step(open).mode, Mode::Fixed);
+  EXPECT_TRUE(held.last().interlocked);
+}
+
+TEST(Interlock, HoldOnsetHoldsARefusedOnsetAndNothingElse) {
+  const InterlockVerdict pointing_only{false, true};
+  EXPECT_EQ(hold_onset(Mode::Translation, Mode::Fixed, pointing_only), Mode::Fixed);        // refused onset
+  EXPECT_EQ(hold_onset(Mode::Rotation, Mode::Fixed, pointing_only), Mode::Rotation);        // allowed onset
+  EXPECT_EQ(hold_onset(Mode::Translation, Mode::Translation, pointing_only), Mode::Translation);  // under way
+  EXPECT_EQ(hold_onset(Mode::Translation, Mode::Rotation, pointing_only), Mode::Fixed);     // a switch is an onset
+  EXPECT_EQ(hold_onset(Mode::Fixed, Mode::Translation, pointing_only), Mode::Fixed);
+  EXPECT_EQ(hold_onset(Mode::Translation, Mode::Fixed, InterlockVerdict{}), Mode::Translation);
+}
+
+// tune-filter measures the settings as the pipe runs them: an MLP that calls
+// every hand a fist, on open hands (unknown) around a real fist, activates
+// only in the fist with the interlock, both in the pipe and in the sweep.
+TEST(Interlock, TheFilterSweepHoldsTheOnsetsThePipeHolds) {
+  const HandFrame open = hand_of(synth::canonical_pose(Family::Open));
+  const HandFrame fist = hand_of(synth::canonical_pose(Family::Fist));
+  std::vector<CaptureRow> rows;
+  for (int i = 0; i < 180; ++i) {
+    const bool closed = i >= 60 && i < 120;
+    CaptureRow row;
+    row.frame = closed ? fist : open;
+    row.frame.t_ns = i * 11'000'000LL;
+    row.label = closed ? "fist" : "unknown";
+    rows.push_back(row);
+  }
+  const auto capture = test::output_dir() / "open-fist-open.capture.csv";
+  write_capture(capture, {}, rows);
+
+  PipelineParams params = default_config();
+  params.hand = Hand::Right;
+  // The pipe's own mode stream, scored as replay scores it.
+  const auto pipe_metrics = [&](const PipelineParams& p) {
+    Pipeline pipe(always_fist(), "always-fist", p);
+    GestureMetrics metrics;
+    for (const CaptureRow& row : rows) {
+      const StepResult& r = pipe.step(row.frame);
+      metrics.add(row.frame.t_ns, *label_kind_from_name(row.label), r.mode);
+    }
+    metrics.end_session(rows.back().frame.t_ns);
+    return metrics.summary();
+  };
+  const GestureMetricsSummary pipe_with = pipe_metrics(params);
+  const auto sessions = classify_captures({capture}, always_fist(), Hand::Right, false, {}, params.interlock);
+  const GestureMetricsSummary sweep_with = measure_filter(sessions, params.filter, params.timing.max_frame_gap_ms);
+  EXPECT_EQ(sweep_with.false_activations, 0u);
+  EXPECT_EQ(sweep_with.missed_activations, 0u);
+  EXPECT_EQ(sweep_with.false_activations, pipe_with.false_activations);
+  EXPECT_EQ(sweep_with.latency_median_ms, pipe_with.latency_median_ms);
+
+  // Without it the open hands activate, in both.
+  const GestureMetricsSummary sweep_without =
+      measure_filter(sessions, params.filter, params.timing.max_frame_gap_ms, /*apply_interlock=*/false);
+  EXPECT_GE(sweep_without.false_activations, 1u);
+  params.interlock.enabled = false;
+  EXPECT_EQ(pipe_metrics(params).false_activations, sweep_without.false_activations);
+  const auto unchecked = classify_captures({capture}, always_fist(), Hand::Right, false, {}, params.interlock);
+  EXPECT_EQ(measure_filter(unchecked, params.filter, params.timing.max_frame_gap_ms).false_activations,
+            sweep_without.false_activations);
 }
 
 }  // namespace

@@ -83,6 +83,11 @@ InterlockVerdict interlock_verdict(const HandFrame& frame, const InterlockParams
   return interlock_verdict(*flexion, params);
 }
 
+Mode hold_onset(Mode decided, Mode applied, const InterlockVerdict& verdict) {
+  if (decided == Mode::Fixed || decided == applied) return decided;
+  return (decided == Mode::Translation ? verdict.fist : verdict.pointing) ? decided : Mode::Fixed;
+}
+
 void apply_interlock(const InterlockVerdict& verdict, int fist, int pointing, int unknown,
                      std::span<float> probabilities) {
   const auto veto = [&](int motion) {

@@ -178,18 +178,20 @@ void Pipeline::classify(const HandInput& input, Hand hand, std::int64_t t_ns) {
   out.decision = channel.filter.update(evidence);
   // The interlock holds an onset the filter makes (a new mode, from fixed or
   // the other motion) until the fingers show it; a motion under way is the
-  // filter's to end. Holding after the filter's dwell, not vetoing the frames
-  // in it, costs no latency where the fingers agree by the time the dwell is
-  // over, and one loose frame inside a long fist cannot cut it in two.
-  if (params_.interlock.enabled && out.decision.mode != Mode::Fixed && out.decision.mode != channel.applied_mode) {
+  // filter's to end, also when the filter resumes it after a tracking gap.
+  // Holding after the filter's dwell, not vetoing the frames in it, costs no
+  // latency where the fingers agree by the time the dwell is over, and one
+  // loose frame inside a long fist cannot cut it in two.
+  const Mode reference = channel.interlock_reference;
+  if (params_.interlock.enabled && out.decision.mode != Mode::Fixed && out.decision.mode != reference) {
     const InterlockVerdict verdict =
         input.frame != nullptr ? interlock_verdict(*input.frame, params_.interlock) : InterlockVerdict{false, false};
-    if (!(out.decision.mode == Mode::Translation ? verdict.fist : verdict.pointing)) {
-      out.decision.mode = Mode::Fixed;
-      out.interlocked = true;
-    }
+    const Mode held = hold_onset(out.decision.mode, reference, verdict);
+    out.interlocked = held != out.decision.mode;
+    out.decision.mode = held;
   }
   channel.applied_mode = out.decision.mode;
+  if (out.decision.state != FilterState::Gated) channel.interlock_reference = out.decision.mode;
 }
 
 std::optional<Hand> Pipeline::arbitrate(double dt_ms) {

@@ -15,7 +15,8 @@ namespace handloco {
 std::vector<LabelledSession> classify_captures(const std::vector<std::filesystem::path>& captures,
                                                const GestureModel& model_in, Hand hand,
                                                bool untracked_wrist_is_low_confidence,
-                                               const std::vector<std::filesystem::path>& events) {
+                                               const std::vector<std::filesystem::path>& events,
+                                               const InterlockParams& interlock) {
   if (!events.empty() && events.size() != captures.size()) {
     throw InputError(events.front().string(), 0,
                      "one events file per capture is needed: " + std::to_string(events.size()) + " events files for " +
@@ -58,6 +59,7 @@ std::vector<LabelledSession> classify_captures(const std::vector<std::filesystem
       }
       const std::uint32_t tracked = location_flags::kPositionTracked | location_flags::kOrientationTracked;
       g.low_confidence = untracked_wrist_is_low_confidence && (row.frame[Joint::Wrist].flags & tracked) != tracked;
+      if (interlock.enabled) e.interlock = interlock_verdict(row.frame, interlock);
       session.push_back(e);
     }
     sessions.push_back(std::move(labelled));
@@ -66,7 +68,7 @@ std::vector<LabelledSession> classify_captures(const std::vector<std::filesystem
 }
 
 GestureMetricsSummary measure_filter(const std::vector<LabelledSession>& sessions, const GestureFilterParams& params,
-                                     double max_frame_gap_ms) {
+                                     double max_frame_gap_ms, bool apply_interlock) {
   GestureMetrics metrics;
   // Sessions one after another, a second apart; their onsets moved with them.
   const bool with_onsets =
@@ -93,10 +95,13 @@ GestureMetricsSummary measure_filter(const std::vector<LabelledSession>& session
     GestureFilter filter(params, max_frame_gap_ms);
     const std::int64_t start = session.front().evidence.t_ns;
     std::int64_t last = offset;
+    Mode reference = Mode::Fixed;  // as the pipe's: the mode at the last frame the filter could use
     for (const LabelledEvidence& e : session) {
       const GestureDecision& d = filter.update(e.evidence);
+      const Mode applied = apply_interlock && e.interlock ? hold_onset(d.mode, reference, *e.interlock) : d.mode;
+      if (d.state != FilterState::Gated) reference = applied;
       last = offset + (e.evidence.t_ns - start);
-      metrics.add(last, e.label, d.mode, d.state != FilterState::Gated);
+      metrics.add(last, e.label, applied, d.state != FilterState::Gated);
     }
     metrics.end_session(last);
     offset = last + 1'000'000'000;
@@ -106,7 +111,7 @@ GestureMetricsSummary measure_filter(const std::vector<LabelledSession>& session
 
 std::vector<FilterTrial> sweep_filter(const std::vector<LabelledSession>& sessions,
                                       const GestureFilterParams& base, const FilterGrid& grid,
-                                      double max_frame_gap_ms) {
+                                      double max_frame_gap_ms, bool apply_interlock) {
   std::vector<FilterTrial> trials;
   for (double enter : grid.enter_probability) {
     for (double exit : grid.exit_probability) {
@@ -122,7 +127,7 @@ std::vector<FilterTrial> sweep_filter(const std::vector<LabelledSession>& sessio
             t.params.dwell_ms = dwell;
             t.params.exit_dwell_ms = exit_dwell;
             t.params.probability_time_constant_ms = tau;
-            t.metrics = measure_filter(sessions, t.params, max_frame_gap_ms);
+            t.metrics = measure_filter(sessions, t.params, max_frame_gap_ms, apply_interlock);
             const GestureMetricsSummary& m = t.metrics;
             t.meets_targets = m.latency_median_ms && *m.latency_median_ms <= 70.0 && m.missed_activations == 0 &&
                               m.false_activations_per_min.value_or(0.0) <= 0.1 && m.flicker_changes == 0;

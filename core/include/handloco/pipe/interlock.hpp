@@ -23,7 +23,8 @@
 //
 // In the pipe (pipeline.hpp) it acts after the gesture filter: an onset the
 // filter makes (a new motion) is held back, the view fixed, until the fingers
-// show that motion; a motion under way is the filter's to end. Holding the
+// show that motion; a motion under way is the filter's to end (also one the
+// filter resumes after a tracking gap: without a hand, no check). Holding the
 // onset rather than vetoing the frames before it keeps the filter's dwell
 // running, so the interlock costs latency only where the fingers lag the
 // filter, and a loose frame inside a long fist cannot cut it in two (two short
@@ -37,6 +38,7 @@
 #include <span>
 
 #include "handloco/hand/hand_frame.hpp"
+#include "handloco/pipe/locomotion.hpp"
 
 namespace handloco {
 
@@ -70,6 +72,14 @@ struct InterlockVerdict {
 InterlockVerdict interlock_verdict(const FingerFlexion& flexion, const InterlockParams& params);
 // For a frame: a frame whose flexion cannot be read allows no motion.
 InterlockVerdict interlock_verdict(const HandFrame& frame, const InterlockParams& params);
+
+// The pipe's rule, for every stream of modes that should behave as the pipe
+// does (pipeline.cpp, handloco tune-filter): the filter's `decided` mode is an
+// onset when it is a motion other than `applied` (the mode the pipe used at
+// the last frame the filter could use: a gated frame, a tracking gap the
+// filter may resume from, ends no motion); an onset the verdict does not
+// allow is held (Fixed), a motion under way passes.
+Mode hold_onset(Mode decided, Mode applied, const InterlockVerdict& verdict);
 
 // Moves the probability of each class the verdict vetoes onto `unknown`, in
 // place (indices into the model's outputs). The sum is unchanged (but for

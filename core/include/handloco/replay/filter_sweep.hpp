@@ -5,8 +5,10 @@
 // label-based measures (gesture_metrics.hpp). `handloco tune-filter` drives it.
 //
 // Only the mode stream matters to those measures, so the sweep runs the
-// classifier once per frame and the (cheap) filter once per frame and trial;
-// smoothing, locomotion and comfort do not take part.
+// classifier (and the interlock's finger-state check, when the config enables
+// it) once per frame and the (cheap) filter once per frame and trial, holding
+// onsets the interlock refuses as the pipe does; smoothing, locomotion and
+// comfort do not take part.
 
 #include <filesystem>
 #include <optional>
@@ -14,6 +16,7 @@
 #include <vector>
 
 #include "handloco/pipe/gesture_filter.hpp"
+#include "handloco/pipe/interlock.hpp"
 #include "handloco/replay/gesture_metrics.hpp"
 #include "handloco/pipe/model_file.hpp"
 
@@ -22,6 +25,8 @@ namespace handloco {
 struct LabelledEvidence {
   GestureEvidence evidence;
   LabelKind label = LabelKind::None;
+  // The interlock's verdict on the frame; nullopt when it was not asked for.
+  std::optional<InterlockVerdict> interlock;
 };
 
 struct LabelledSession {
@@ -33,16 +38,20 @@ struct LabelledSession {
 // `events` (empty, or one per capture) the exact onsets of `hand`'s gestures.
 // A label the model does not know (and that is not `excluded`) is an
 // InputError (file:line), as in `handloco replay`; model classes other than
-// fist and pointing count as unknown.
+// fist and pointing count as unknown. With `interlock.enabled` each frame also
+// gets the interlock's verdict.
 std::vector<LabelledSession> classify_captures(const std::vector<std::filesystem::path>& captures,
                                                const GestureModel& model, Hand hand,
                                                bool untracked_wrist_is_low_confidence = false,
-                                               const std::vector<std::filesystem::path>& events = {});
+                                               const std::vector<std::filesystem::path>& events = {},
+                                               const InterlockParams& interlock = {});
 
 // The measures of one filter setting over all sessions (each starts a fresh
-// filter; latencies from the exact onsets where every session has them).
+// filter; latencies from the exact onsets where every session has them). With
+// `apply_interlock`, onsets that frames' verdicts refuse are held
+// (hold_onset); frames without a verdict hold nothing.
 GestureMetricsSummary measure_filter(const std::vector<LabelledSession>& sessions, const GestureFilterParams& params,
-                                     double max_frame_gap_ms);
+                                     double max_frame_gap_ms, bool apply_interlock = true);
 
 struct FilterGrid {
   std::vector<double> enter_probability{0.6, 0.7, 0.75, 0.8, 0.9};
@@ -64,7 +73,7 @@ struct FilterTrial {
 // is enabled), in grid order.
 std::vector<FilterTrial> sweep_filter(const std::vector<LabelledSession>& sessions,
                                       const GestureFilterParams& base, const FilterGrid& grid,
-                                      double max_frame_gap_ms);
+                                      double max_frame_gap_ms, bool apply_interlock = true);
 
 // The trial to recommend: among those that meet the targets, the lowest p95
 // latency (then median, then fewer false activations); if none does, the

@@ -182,9 +182,15 @@ GestureModel always_fist() {
                       Mlp({layer}));
 }
 
-TEST(Interlock, InThePipeAnOpenHandTheMlpCallsAFistStaysStill) {
+// The shipped defaults (interlock on) for the right hand.
+PipelineParams right_hand_config() {
   PipelineParams params = default_config();
   params.hand = Hand::Right;
+  return params;
+}
+
+TEST(Interlock, InThePipeAnOpenHandTheMlpCallsAFistStaysStill) {
+  PipelineParams params = right_hand_config();
   Pipeline pipe(always_fist(), "always-fist", params);
   HandFrame open = hand_of(synth::canonical_pose(Family::Open));
   HandFrame fist = hand_of(synth::canonical_pose(Family::Fist));
@@ -228,8 +234,7 @@ TEST(Interlock, AMotionTheFilterResumesAfterATrackingGapIsNoNewOnset) {
   // hand back with loose fingers: the filter resumes its fist, and the
   // interlock, which checks onsets only, lets the motion go on (it held one
   // frame here before: the resumption looked like an onset).
-  PipelineParams params = default_config();
-  params.hand = Hand::Right;
+  PipelineParams params = right_hand_config();
   Pipeline pipe(always_fist(), "always-fist", params);
   HandFrame fist = hand_of(synth::canonical_pose(Family::Fist));
   HandFrame open = hand_of(synth::canonical_pose(Family::Open));
@@ -294,8 +299,7 @@ TEST(Interlock, TheFilterSweepHoldsTheOnsetsThePipeHolds) {
   const auto capture = test::output_dir() / "open-fist-open.capture.csv";
   write_capture(capture, {}, rows);
 
-  PipelineParams params = default_config();
-  params.hand = Hand::Right;
+  PipelineParams params = right_hand_config();
   // The pipe's own mode stream, scored as replay scores it.
   const auto pipe_metrics = [&](const PipelineParams& p) {
     Pipeline pipe(always_fist(), "always-fist", p);

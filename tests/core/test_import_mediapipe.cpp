@@ -17,6 +17,7 @@
 
 #include "core/shared_data.hpp"
 #include "core/test_import_files.hpp"
+#include "handloco/hand/finger_chains.hpp"
 #include "handloco/io/capture_reader.hpp"
 #include "handloco/pipe/features.hpp"
 #include "handloco/import/mediapipe2d.hpp"
@@ -427,11 +428,6 @@ double bone_length_spread(const std::filesystem::path& path, double depth_scale)
                                                            {J::IndexProximal, J::MiddleProximal},
                                                            {J::MiddleProximal, J::RingProximal},
                                                            {J::RingProximal, J::LittleProximal}}};
-  constexpr std::array<std::array<J, 4>, 5> kFingers = {{{J::ThumbMetacarpal, J::ThumbProximal, J::ThumbDistal, J::ThumbTip},
-                                                         {J::IndexProximal, J::IndexIntermediate, J::IndexDistal, J::IndexTip},
-                                                         {J::MiddleProximal, J::MiddleIntermediate, J::MiddleDistal, J::MiddleTip},
-                                                         {J::RingProximal, J::RingIntermediate, J::RingDistal, J::RingTip},
-                                                         {J::LittleProximal, J::LittleIntermediate, J::LittleDistal, J::LittleTip}}};
   std::array<double, 15> sum{}, sum_sq{};
   double frames = 0.0;
   MediaPipeAslSource source(path, Hand::Left, kAslDefaultAspect, depth_scale);
@@ -441,7 +437,7 @@ double bone_length_spread(const std::filesystem::path& path, double depth_scale)
     double palm = 0.0;
     for (const auto& [a, b] : kPalmEdges) palm += length(a, b);
     std::size_t bone = 0;
-    for (const auto& finger : kFingers) {
+    for (const auto& finger : kFingerChains) {
       for (std::size_t k = 0; k + 1 < finger.size(); ++k, ++bone) {
         const double relative = length(finger[k], finger[k + 1]) / palm;
         sum[bone] += relative;

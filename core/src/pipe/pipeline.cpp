@@ -182,16 +182,14 @@ void Pipeline::classify(const HandInput& input, Hand hand, std::int64_t t_ns) {
   // Holding after the filter's dwell, not vetoing the frames in it, costs no
   // latency where the fingers agree by the time the dwell is over, and one
   // loose frame inside a long fist cannot cut it in two.
-  const Mode reference = channel.interlock_reference;
-  if (params_.interlock.enabled && out.decision.mode != Mode::Fixed && out.decision.mode != reference) {
-    const InterlockVerdict verdict =
-        input.frame != nullptr ? interlock_verdict(*input.frame, params_.interlock) : InterlockVerdict{false, false};
-    const Mode held = hold_onset(out.decision.mode, reference, verdict);
-    out.interlocked = held != out.decision.mode;
-    out.decision.mode = held;
-  }
+  const bool check = params_.interlock.enabled && channel.onset_hold.is_onset(out.decision.mode);
+  InterlockVerdict verdict{false, false};  // no hand: no motion starts
+  if (check && input.frame != nullptr) verdict = interlock_verdict(*input.frame, params_.interlock);
+  const Mode held =
+      channel.onset_hold.apply(out.decision.mode, out.decision.state == FilterState::Gated, check ? &verdict : nullptr);
+  out.interlocked = held != out.decision.mode;
+  out.decision.mode = held;
   channel.applied_mode = out.decision.mode;
-  if (out.decision.state != FilterState::Gated) channel.interlock_reference = out.decision.mode;
 }
 
 std::optional<Hand> Pipeline::arbitrate(double dt_ms) {

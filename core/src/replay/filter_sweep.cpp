@@ -95,11 +95,11 @@ GestureMetricsSummary measure_filter(const std::vector<LabelledSession>& session
     GestureFilter filter(params, max_frame_gap_ms);
     const std::int64_t start = session.front().evidence.t_ns;
     std::int64_t last = offset;
-    Mode reference = Mode::Fixed;  // as the pipe's: the mode at the last frame the filter could use
+    OnsetHold hold;  // as the pipe's channels
     for (const LabelledEvidence& e : session) {
       const GestureDecision& d = filter.update(e.evidence);
-      const Mode applied = apply_interlock && e.interlock ? hold_onset(d.mode, reference, *e.interlock) : d.mode;
-      if (d.state != FilterState::Gated) reference = applied;
+      const InterlockVerdict* verdict = apply_interlock && e.interlock ? &*e.interlock : nullptr;
+      const Mode applied = hold.apply(d.mode, d.state == FilterState::Gated, verdict);
       last = offset + (e.evidence.t_ns - start);
       metrics.add(last, e.label, applied, d.state != FilterState::Gated);
     }

@@ -81,6 +81,26 @@ InterlockVerdict interlock_verdict(const HandFrame& frame, const InterlockParams
 // allow is held (Fixed), a motion under way passes.
 Mode hold_onset(Mode decided, Mode applied, const InterlockVerdict& verdict);
 
+// hold_onset over a stream of frames, keeping `applied` for it: the pipe's
+// channels and the filter sweep both step one, so the two cannot drift apart.
+class OnsetHold {
+ public:
+  // Whether the filter's `decided` mode is an onset, the only kind of frame
+  // whose verdict is needed (the pipe computes it only then).
+  bool is_onset(Mode decided) const { return decided != Mode::Fixed && decided != reference_; }
+  // The mode to apply: `decided` held or passed by `verdict` (nullptr: no
+  // check, `decided` passes), remembered as the reference unless the frame is
+  // `gated`.
+  Mode apply(Mode decided, bool gated, const InterlockVerdict* verdict) {
+    const Mode applied = verdict != nullptr ? hold_onset(decided, reference_, *verdict) : decided;
+    if (!gated) reference_ = applied;
+    return applied;
+  }
+
+ private:
+  Mode reference_ = Mode::Fixed;  // the mode applied at the last frame the filter could use
+};
+
 // Moves the probability of each class the verdict vetoes onto `unknown`, in
 // place (indices into the model's outputs). The sum is unchanged (but for
 // rounding: unknown never exceeds 1).

@@ -216,10 +216,10 @@ class Pipeline {
     GestureFilter filter;
     Mode previous_mode = Mode::Fixed;  // the mode applied on the step before
     Mode applied_mode = Mode::Fixed;   // the filter's mode once the interlock has had its say
-    // applied_mode at the last frame the filter could use: what the interlock
-    // compares with, so that a motion the filter resumes after a tracking gap
-    // is no new onset (gated frames are fixed but end nothing).
-    Mode interlock_reference = Mode::Fixed;
+    // The interlock's hold on onsets; it compares with the mode applied at the
+    // last frame the filter could use, so that a motion the filter resumes
+    // after a tracking gap is no new onset (gated frames are fixed but end nothing).
+    OnsetHold onset_hold{};
   };
   void classify(const HandInput& input, Hand hand, std::int64_t t_ns);
   void drive(Hand hand, const HandFrame* frame, const Pose* head, std::int64_t t_ns, bool arbitrated);

@@ -167,6 +167,11 @@ TEST(Interlock, ThresholdsOutsideACircleAreRefused) {
   p = {};
   p.pointing_others_min_flexion_deg = std::nan("");
   EXPECT_THROW(p.validate(), std::invalid_argument);
+  p = {};
+  p.dwell_ms = -1.0;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p.dwell_ms = std::nan("");
+  EXPECT_THROW(p.validate(), std::invalid_argument);
   PipelineParams bad;
   bad.interlock.pointing_index_max_flexion_deg = 400.0;
   EXPECT_THROW(validate(bad), std::invalid_argument);
@@ -204,15 +209,23 @@ TEST(Interlock, InThePipeAnOpenHandTheMlpCallsAFistStaysStill) {
     EXPECT_GT(r.probabilities[0], 0.99f);  // the MLP's own figures
   }
   EXPECT_TRUE(pipe.last().interlocked);
-  // The fingers close: the onset the filter has held since is let through at once, no new dwell.
-  fist.t_ns = 30 * 11'000'000LL;
+  // The fingers close: the onset the filter has held since is let through once
+  // they have shown a fist for the interlock's dwell (20 ms: the third frame at
+  // 11 ms), with no new dwell of the filter's.
+  ASSERT_EQ(params.interlock.dwell_ms, 20.0);
+  for (int i = 30; i < 32; ++i) {
+    fist.t_ns = i * 11'000'000LL;
+    EXPECT_EQ(pipe.step(fist).mode, Mode::Fixed) << i;
+    EXPECT_TRUE(pipe.last().interlocked);
+  }
+  fist.t_ns = 32 * 11'000'000LL;
   EXPECT_EQ(pipe.step(fist).mode, Mode::Translation);
   EXPECT_FALSE(pipe.last().interlocked);
   // A motion under way is the filter's to end: an open frame inside the fist does not stop it.
-  open.t_ns = 31 * 11'000'000LL;
+  open.t_ns = 33 * 11'000'000LL;
   EXPECT_EQ(pipe.step(open).mode, Mode::Translation);
   Mode mode = Mode::Fixed;
-  for (int i = 32; i < 60; ++i) {
+  for (int i = 34; i < 60; ++i) {
     fist.t_ns = i * 11'000'000LL;
     const StepResult& r = pipe.step(fist);
     EXPECT_FALSE(r.interlocked);
@@ -269,6 +282,77 @@ TEST(Interlock, AMotionTheFilterResumesAfterATrackingGapIsNoNewOnset) {
   open.t_ns = t;
   EXPECT_EQ(held.step(open).mode, Mode::Fixed);
   EXPECT_TRUE(held.last().interlocked);
+}
+
+constexpr std::int64_t kFrame = 13'888'889;  // 72 Hz
+
+TEST(Interlock, TheSteadyVerdictAllowsAMotionOnceTheFingersHaveShownItForTheDwell) {
+  const InterlockVerdict fist_only{true, false}, neither{false, false};
+  SteadyVerdict steady(/*dwell_ms=*/20.0, /*max_frame_gap_ms=*/100.0);
+  std::int64_t t = 0;
+  const auto next = [&](bool usable, const InterlockVerdict& v, std::int64_t dt = kFrame) {
+    const InterlockVerdict out = steady.update(t, usable, v);
+    t += dt;
+    return out;
+  };
+  // Timed as the filter's dwell: the first frame counts 0 ms, the second 13.9, the third 27.8 >= 20.
+  EXPECT_FALSE(next(true, fist_only).fist);
+  EXPECT_FALSE(next(true, fist_only).fist);
+  const InterlockVerdict third = next(true, fist_only);
+  EXPECT_TRUE(third.fist);
+  EXPECT_FALSE(third.pointing);
+  EXPECT_TRUE(next(true, fist_only).fist);
+  // One frame without the fist starts its run again: two more are not enough.
+  EXPECT_FALSE(next(true, neither).fist);
+  EXPECT_FALSE(next(true, fist_only).fist);
+  EXPECT_FALSE(next(true, fist_only).fist);
+  EXPECT_TRUE(next(true, fist_only).fist);
+  // A gated frame (no usable hand) allows nothing and ends the run, whatever its verdict says.
+  EXPECT_FALSE(next(false, fist_only).fist);
+  EXPECT_FALSE(next(true, fist_only).fist);
+  EXPECT_FALSE(next(true, fist_only, /*dt=*/150'000'000).fist);
+  // A gap longer than max_frame_gap_ms (150 ms above) is a loss too: the run restarts after it.
+  EXPECT_FALSE(next(true, fist_only).fist);
+  EXPECT_FALSE(next(true, fist_only).fist);
+  EXPECT_TRUE(next(true, fist_only).fist);
+  // A repeated timestamp adds no time: two frames at the same instant after one are still under 20 ms.
+  SteadyVerdict repeated(20.0, 100.0);
+  EXPECT_FALSE(repeated.update(0, true, fist_only).fist);
+  EXPECT_FALSE(repeated.update(15'000'000, true, fist_only).fist);
+  EXPECT_FALSE(repeated.update(15'000'000, true, fist_only).fist);
+  EXPECT_TRUE(repeated.update(20'000'000, true, fist_only).fist);
+  // Dwell 0: the frame alone, as before the dwell existed.
+  SteadyVerdict single(0.0, 100.0);
+  EXPECT_TRUE(single.update(0, true, fist_only).fist);
+  EXPECT_FALSE(single.update(kFrame, true, neither).fist);
+  EXPECT_TRUE(single.update(2 * kFrame, true, fist_only).fist);
+  // A positive dwell needs two frames, however long the first interval was.
+  SteadyVerdict two(1.0, 100.0);
+  EXPECT_FALSE(two.update(0, true, fist_only).fist);
+  EXPECT_TRUE(two.update(kFrame, true, fist_only).fist);
+}
+
+// The false activation the dwell is for (docs/interlock.md): a hand at the
+// boundary whose finger states flick into the motion for a frame or two at a
+// time (tracker noise on a half-folded finger), while the MLP is sure of it.
+TEST(Interlock, FingersThatShowAMotionForLessThanTheDwellStartNothing) {
+  const HandFrame open = hand_of(synth::canonical_pose(Family::Open));
+  const HandFrame fist = hand_of(synth::canonical_pose(Family::Fist));
+  // Two fist frames in every five, at 72 Hz, for two seconds.
+  const auto run = [&](const PipelineParams& params) {
+    Pipeline pipe(always_fist(), "always-fist", params);
+    int moving = 0;
+    for (int i = 0; i < 144; ++i) {
+      HandFrame frame = i % 5 >= 3 ? fist : open;
+      frame.t_ns = i * kFrame;
+      if (pipe.step(frame).mode != Mode::Fixed) ++moving;
+    }
+    return moving;
+  };
+  PipelineParams params = right_hand_config();
+  EXPECT_EQ(run(params), 0);
+  params.interlock.dwell_ms = 0.0;  // the frame alone: the first fist frame after the filter's dwell starts it
+  EXPECT_GT(run(params), 100);
 }
 
 TEST(Interlock, HoldOnsetHoldsARefusedOnsetAndNothingElse) {

@@ -211,6 +211,7 @@ nlohmann::ordered_json config_to_json(const PipelineParams& p) {
   interlock["fist_min_middle_joint_deg"] = p.interlock.fist_min_middle_joint_deg;
   interlock["pointing_index_max_flexion_deg"] = p.interlock.pointing_index_max_flexion_deg;
   interlock["pointing_others_min_flexion_deg"] = p.interlock.pointing_others_min_flexion_deg;
+  interlock["dwell_ms"] = p.interlock.dwell_ms;
   j["interlock"] = interlock;
 
   ordered filter;
@@ -319,12 +320,13 @@ PipelineParams parse_config(const json& doc, const std::string& source_name, std
   if (const json* i = Reader::find(doc, "interlock")) {
     const std::vector<std::string> at{"interlock"};
     r.object(*i, at, {"enabled", "fist_min_flexion_deg", "fist_min_middle_joint_deg", "pointing_index_max_flexion_deg",
-                      "pointing_others_min_flexion_deg"});
+                      "pointing_others_min_flexion_deg", "dwell_ms"});
     r.boolean(*i, at, "enabled", p.interlock.enabled);
     r.number(*i, at, "fist_min_flexion_deg", p.interlock.fist_min_flexion_deg, 0.0, 360.0);
     r.number(*i, at, "fist_min_middle_joint_deg", p.interlock.fist_min_middle_joint_deg, 0.0, 360.0);
     r.number(*i, at, "pointing_index_max_flexion_deg", p.interlock.pointing_index_max_flexion_deg, 0.0, 360.0);
     r.number(*i, at, "pointing_others_min_flexion_deg", p.interlock.pointing_others_min_flexion_deg, 0.0, 360.0);
+    r.number(*i, at, "dwell_ms", p.interlock.dwell_ms, 0.0, 10'000.0);
   }
   if (const json* g = Reader::find(doc, "gesture_filter")) {
     const std::vector<std::string> at{"gesture_filter"};

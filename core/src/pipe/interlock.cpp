@@ -30,6 +30,9 @@ void InterlockParams::validate() const {
   check_threshold(fist_min_middle_joint_deg, "fist_min_middle_joint_deg");
   check_threshold(pointing_index_max_flexion_deg, "pointing_index_max_flexion_deg");
   check_threshold(pointing_others_min_flexion_deg, "pointing_others_min_flexion_deg");
+  if (!std::isfinite(dwell_ms) || dwell_ms < 0.0) {
+    throw std::invalid_argument("interlock.dwell_ms must be finite and >= 0, got " + std::to_string(dwell_ms));
+  }
 }
 
 std::optional<FingerFlexion> long_finger_flexion(const HandFrame& frame) {
@@ -81,6 +84,30 @@ InterlockVerdict interlock_verdict(const HandFrame& frame, const InterlockParams
   const std::optional<FingerFlexion> flexion = long_finger_flexion(frame);
   if (!flexion) return InterlockVerdict{false, false};
   return interlock_verdict(*flexion, params);
+}
+
+bool SteadyVerdict::step(Run& run, bool shown, double dt_ms) const {
+  if (!shown) {
+    run = Run{};
+    return false;
+  }
+  run.ms = run.frames == 0 ? 0.0 : run.ms + dt_ms;
+  ++run.frames;
+  return dwell_ms_ <= 0.0 || (run.ms >= dwell_ms_ && run.frames >= 2);
+}
+
+InterlockVerdict SteadyVerdict::update(std::int64_t t_ns, bool usable, const InterlockVerdict& frame) {
+  const double dt_ms = last_t_ns_ ? std::max(0.0, static_cast<double>(t_ns - *last_t_ns_) * 1e-6) : 0.0;
+  last_t_ns_ = t_ns;
+  if (!usable || dt_ms > max_frame_gap_ms_) {
+    fist_ = Run{};
+    pointing_ = Run{};
+    if (!usable) return InterlockVerdict{false, false};
+  }
+  InterlockVerdict steady;
+  steady.fist = step(fist_, frame.fist, dt_ms);
+  steady.pointing = step(pointing_, frame.pointing, dt_ms);
+  return steady;
 }
 
 Mode hold_onset(Mode decided, Mode applied, const InterlockVerdict& verdict) {

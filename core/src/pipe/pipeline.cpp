@@ -103,8 +103,10 @@ Pipeline::Pipeline(GestureModel model, const std::string& model_name, PipelinePa
       classes_(GestureClasses::of(model_, model_name)),
       features_(model_.feature_set),
       params_(validated(params)),
-      channels_{Channel{GestureFilter(params_.filter, params_.timing.max_frame_gap_ms)},
-                Channel{GestureFilter(params_.filter, params_.timing.max_frame_gap_ms)}},
+      channels_{Channel{GestureFilter(params_.filter, params_.timing.max_frame_gap_ms), Mode::Fixed, Mode::Fixed, {},
+                        SteadyVerdict(params_.interlock.dwell_ms, params_.timing.max_frame_gap_ms)},
+                Channel{GestureFilter(params_.filter, params_.timing.max_frame_gap_ms), Mode::Fixed, Mode::Fixed, {},
+                        SteadyVerdict(params_.interlock.dwell_ms, params_.timing.max_frame_gap_ms)}},
       locomotion_(params_.locomotion, initial_view),
       smoother_(params_.smoothing),
       comfort_(params_.comfort, locomotion_.view()),
@@ -181,12 +183,17 @@ void Pipeline::classify(const HandInput& input, Hand hand, std::int64_t t_ns) {
   // filter's to end, also when the filter resumes it after a tracking gap.
   // Holding after the filter's dwell, not vetoing the frames in it, costs no
   // latency where the fingers agree by the time the dwell is over, and one
-  // loose frame inside a long fist cannot cut it in two.
-  const bool check = params_.interlock.enabled && channel.onset_hold.is_onset(out.decision.mode);
+  // loose frame inside a long fist cannot cut it in two. The fingers are read
+  // on every frame, since an onset needs them steady over the interlock's own
+  // dwell (SteadyVerdict), not on its frame alone.
+  const bool gated = out.decision.state == FilterState::Gated;
   InterlockVerdict verdict{false, false};  // no hand: no motion starts
-  if (check && input.frame != nullptr) verdict = interlock_verdict(*input.frame, params_.interlock);
-  const Mode held =
-      channel.onset_hold.apply(out.decision.mode, out.decision.state == FilterState::Gated, check ? &verdict : nullptr);
+  if (params_.interlock.enabled) {
+    InterlockVerdict fingers{false, false};
+    if (input.frame != nullptr && !gated) fingers = interlock_verdict(*input.frame, params_.interlock);
+    verdict = channel.steady_fingers.update(t_ns, !gated, fingers);
+  }
+  const Mode held = channel.onset_hold.apply(out.decision.mode, gated, params_.interlock.enabled ? &verdict : nullptr);
   out.interlocked = held != out.decision.mode;
   out.decision.mode = held;
   channel.applied_mode = out.decision.mode;

@@ -32,6 +32,7 @@ std::vector<LabelledSession> classify_captures(const std::vector<std::filesystem
     const auto& path = captures[c];
     CaptureReader reader(path);
     LabelledSession labelled;
+    labelled.interlock_dwell_ms = interlock.dwell_ms;
     if (!events.empty()) labelled.onsets = read_gesture_onsets(events[c], hand);
     std::vector<LabelledEvidence>& session = labelled.frames;
     CaptureRow row;
@@ -96,10 +97,13 @@ GestureMetricsSummary measure_filter(const std::vector<LabelledSession>& session
     const std::int64_t start = session.front().evidence.t_ns;
     std::int64_t last = offset;
     OnsetHold hold;  // as the pipe's channels
+    SteadyVerdict steady(labelled.interlock_dwell_ms, max_frame_gap_ms);
     for (const LabelledEvidence& e : session) {
       const GestureDecision& d = filter.update(e.evidence);
-      const InterlockVerdict* verdict = apply_interlock && e.interlock ? &*e.interlock : nullptr;
-      const Mode applied = hold.apply(d.mode, d.state == FilterState::Gated, verdict);
+      const bool gated = d.state == FilterState::Gated;
+      std::optional<InterlockVerdict> verdict;
+      if (apply_interlock && e.interlock) verdict = steady.update(e.evidence.t_ns, !gated, *e.interlock);
+      const Mode applied = hold.apply(d.mode, gated, verdict ? &*verdict : nullptr);
       last = offset + (e.evidence.t_ns - start);
       metrics.add(last, e.label, applied, d.state != FilterState::Gated);
     }

@@ -34,6 +34,7 @@
 // interlock costs and saves on every real set: docs/interlock.md.
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <span>
 
@@ -48,8 +49,12 @@ struct InterlockParams {
   double fist_min_middle_joint_deg = 50.0;
   double pointing_index_max_flexion_deg = 120.0;
   double pointing_others_min_flexion_deg = 95.0;
+  // How long the fingers must have shown a motion, on consecutive usable
+  // frames, before its onset may pass (SteadyVerdict); 0: this frame alone.
+  double dwell_ms = 20.0;
 
-  // Throws std::invalid_argument unless every threshold is within [0, 360].
+  // Throws std::invalid_argument unless every threshold is within [0, 360]
+  // and dwell_ms is finite and >= 0.
   void validate() const;
 };
 
@@ -72,6 +77,34 @@ struct InterlockVerdict {
 InterlockVerdict interlock_verdict(const FingerFlexion& flexion, const InterlockParams& params);
 // For a frame: a frame whose flexion cannot be read allows no motion.
 InterlockVerdict interlock_verdict(const HandFrame& frame, const InterlockParams& params);
+
+// The verdict over time: a motion is allowed once the fingers have shown it on
+// consecutive usable frames for dwell_ms, timed as the gesture filter times
+// its dwell (the first frame counts 0, each next one its interval; at least
+// two frames when dwell_ms > 0). The filter asks the classifier for its dwell
+// before a motion starts; this asks the same of the finger states, so one
+// frame of tracker noise on a hand at the boundary (a finger half out whose
+// flexion wobbles across a threshold) cannot start a motion. A frame that is
+// not usable (gated), or a forward gap longer than max_frame_gap_ms, ends
+// every run, as it ends the filter's dwell.
+class SteadyVerdict {
+ public:
+  SteadyVerdict(double dwell_ms, double max_frame_gap_ms) : dwell_ms_(dwell_ms), max_frame_gap_ms_(max_frame_gap_ms) {}
+  // `frame` is this frame's verdict (ignored when !usable).
+  InterlockVerdict update(std::int64_t t_ns, bool usable, const InterlockVerdict& frame);
+
+ private:
+  struct Run {
+    double ms = 0.0;
+    int frames = 0;
+  };
+  bool step(Run& run, bool shown, double dt_ms) const;
+
+  double dwell_ms_;
+  double max_frame_gap_ms_;
+  Run fist_{}, pointing_{};
+  std::optional<std::int64_t> last_t_ns_;
+};
 
 // The pipe's rule, for every stream of modes that should behave as the pipe
 // does (pipeline.cpp, handloco tune-filter): the filter's `decided` mode is an

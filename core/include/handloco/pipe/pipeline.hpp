@@ -220,6 +220,7 @@ class Pipeline {
     // last frame the filter could use, so that a motion the filter resumes
     // after a tracking gap is no new onset (gated frames are fixed but end nothing).
     OnsetHold onset_hold{};
+    SteadyVerdict steady_fingers;  // the finger states over the interlock's dwell
   };
   void classify(const HandInput& input, Hand hand, std::int64_t t_ns);
   void drive(Hand hand, const HandFrame* frame, const Pose* head, std::int64_t t_ns, bool arbitrated);

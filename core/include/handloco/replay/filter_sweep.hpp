@@ -32,6 +32,8 @@ struct LabelledEvidence {
 struct LabelledSession {
   std::vector<LabelledEvidence> frames;
   std::optional<std::vector<GestureOnset>> onsets;  // exact onsets, if an events file came with it
+  // The interlock's dwell the frames' verdicts are held over (SteadyVerdict).
+  double interlock_dwell_ms = 0.0;
 };
 
 // One session per capture: the frames of `hand`, classified by `model`; with

@@ -183,6 +183,11 @@ cli_case(eval_config_without_interlock EXIT 0 STDOUT "safeguard: none"
 cli_case(config_bad_interlock EXIT 1
   STDERR "bad-interlock\.json:3: interlock\.fist_min_flexion_deg: must be >= 0 and <= 360, got 400"
   ARGS config --check ${HANDLOCO_TEST_INPUT_ROOT}/cli_eval/bad-interlock.json)
+# The interlock's dwell (how long the fingers must show a motion) is a time: not negative.
+file(WRITE ${HANDLOCO_TEST_INPUT_ROOT}/cli_eval/bad-interlock-dwell.json "{\"interlock\": {\"dwell_ms\": -5}}\n")
+cli_case(config_bad_interlock_dwell EXIT 1
+  STDERR "bad-interlock-dwell\.json:1: interlock\.dwell_ms: must be >= 0 and <= 10000, got -5"
+  ARGS config --check ${HANDLOCO_TEST_INPUT_ROOT}/cli_eval/bad-interlock-dwell.json)
 cli_case(eval_ood_gate EXIT 0 STDOUT "safeguard: ood-gate \\(the figures above\\).*the MLP alone: accuracy"
   ARGS eval --model ${fixtures}/model.json --data ${fixtures}/heldout.capture.csv --safeguard ood-gate
     --ood-reference ${fixtures}/train.capture.csv)

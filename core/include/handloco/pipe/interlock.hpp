@@ -23,8 +23,9 @@
 //
 // In the pipe (pipeline.hpp) it acts after the gesture filter: an onset the
 // filter makes (a new motion) is held back, the view fixed, until the fingers
-// show that motion; a motion under way is the filter's to end (also one the
-// filter resumes after a tracking gap: without a hand, no check). Holding the
+// have shown that motion for dwell_ms (SteadyVerdict: one noisy frame of a
+// hand at the boundary is not enough); a motion under way is the filter's to
+// end (also one the filter resumes after a tracking gap). Holding the
 // onset rather than vetoing the frames before it keeps the filter's dwell
 // running, so the interlock costs latency only where the fingers lag the
 // filter, and a loose frame inside a long fist cannot cut it in two (two short
@@ -118,9 +119,6 @@ Mode hold_onset(Mode decided, Mode applied, const InterlockVerdict& verdict);
 // channels and the filter sweep both step one, so the two cannot drift apart.
 class OnsetHold {
  public:
-  // Whether the filter's `decided` mode is an onset, the only kind of frame
-  // whose verdict is needed (the pipe computes it only then).
-  bool is_onset(Mode decided) const { return decided != Mode::Fixed && decided != reference_; }
   // The mode to apply: `decided` held or passed by `verdict` (nullptr: no
   // check, `decided` passes), remembered as the reference unless the frame is
   // `gated`.

@@ -41,7 +41,8 @@ struct LabelledSession {
 // A label the model does not know (and that is not `excluded`) is an
 // InputError (file:line), as in `handloco replay`; model classes other than
 // fist and pointing count as unknown. With `interlock.enabled` each frame also
-// gets the interlock's verdict.
+// gets the interlock's verdict (its own frame's), and each session the
+// interlock's dwell.
 std::vector<LabelledSession> classify_captures(const std::vector<std::filesystem::path>& captures,
                                                const GestureModel& model, Hand hand,
                                                bool untracked_wrist_is_low_confidence = false,
@@ -50,8 +51,9 @@ std::vector<LabelledSession> classify_captures(const std::vector<std::filesystem
 
 // The measures of one filter setting over all sessions (each starts a fresh
 // filter; latencies from the exact onsets where every session has them). With
-// `apply_interlock`, onsets that frames' verdicts refuse are held
-// (OnsetHold, as in the pipe); frames without a verdict hold nothing.
+// `apply_interlock`, onsets are held until the frames' verdicts have allowed
+// them for the session's interlock_dwell_ms (SteadyVerdict, then OnsetHold,
+// as in the pipe); frames without a verdict hold nothing.
 GestureMetricsSummary measure_filter(const std::vector<LabelledSession>& sessions, const GestureFilterParams& params,
                                      double max_frame_gap_ms, bool apply_interlock = true);
 

@@ -213,6 +213,9 @@ class Pipeline {
 
  private:
   struct Channel {
+    explicit Channel(const PipelineParams& params)
+        : filter(params.filter, params.timing.max_frame_gap_ms),
+          steady_fingers(params.interlock.dwell_ms, params.timing.max_frame_gap_ms) {}
     GestureFilter filter;
     Mode previous_mode = Mode::Fixed;  // the mode applied on the step before
     Mode applied_mode = Mode::Fixed;   // the filter's mode once the interlock has had its say

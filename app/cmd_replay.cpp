@@ -188,18 +188,20 @@ void add_replay_command(CLI::App& app, Action& action) {
         flags->render.cloud = flags->cloud;
         flags->render.watched_dir = watched_dir;
       }
+      // Read once: the collision index and, with --render, the renderer take it; the
+      // renderer lets it go once uploaded, and without --render it goes with this block.
+      std::shared_ptr<const render::PointCloud> map_for_render;
       if (!flags->cloud.empty() && !watched_dir) {
-        // Read once: the collision index and, with --render, the renderer take it.
         auto map_cloud = std::make_shared<const render::PointCloud>(render::load_point_cloud(flags->cloud));
         const CollisionMap map = index_collision_map(*map_cloud, flags->cloud);
-        if (!flags->render.dir.empty()) flags->render.loaded = std::move(map_cloud);
+        if (!flags->render.dir.empty()) map_for_render = std::move(map_cloud);
         o.collision_map = map.index;
         std::cout << "replay: " << describe(map, flags->cloud, o.pipeline.collision.enabled) << '\n';
       }
       // Set up (ffmpeg, cloud, Vulkan) before the replay, so a missing piece fails fast.
       std::optional<ReplayRender> render;
       if (!flags->render.dir.empty()) {
-        render.emplace(flags->render);
+        render.emplace(flags->render, std::move(map_for_render));
         o.on_step = render->hook();
       }
       std::optional<vulkan::LiveMap> live;

@@ -33,9 +33,6 @@ struct ReplayRenderFlags {
   std::string size = "640x360";
   std::filesystem::path cloud = "assets/scenes/warehouse.ply";  // replay's --cloud, when given
   bool watched_dir = false;  // --watch on a directory: start empty, the watch brings the maps
-  // The map replay already read for collision (full resolution), drawn from memory
-  // rather than read again; null: read `cloud`.
-  std::shared_ptr<const render::PointCloud> loaded;
   float voxel = 0.0f;
   std::filesystem::path video;
 };
@@ -118,7 +115,11 @@ inline void encode_video(const vulkan::ReplayFrameWriter& frames, const ReplayRe
 // the hook for ReplayOptions::on_step, then finish() after the replay.
 class ReplayRender {
  public:
-  explicit ReplayRender(const ReplayRenderFlags& f) : flags_(f) {
+  // `loaded`: the map replay already read for collision (full resolution), drawn
+  // from memory rather than read again; null: read f.cloud. Taken by value and
+  // let go once uploaded, so the replay does not hold a second copy of a large
+  // map for its whole length.
+  ReplayRender(const ReplayRenderFlags& f, std::shared_ptr<const render::PointCloud> loaded) : flags_(f) {
     if (!f.video.empty() && find_on_path("ffmpeg").empty()) {
       throw std::runtime_error("--video needs ffmpeg on PATH (Debian package ffmpeg); it was not found");
     }
@@ -126,7 +127,7 @@ class ReplayRender {
     options.dir = f.dir;
     options.every = f.every;
     parse_replay_size(f.size, &options.width, &options.height);
-    const std::shared_ptr<const render::PointCloud> cloud = drawn_cloud(f);
+    std::shared_ptr<const render::PointCloud> cloud = drawn_cloud(f, std::move(loaded));
     std::error_code error;
     std::filesystem::create_directories(f.dir, error);
     if (error) throw std::runtime_error(f.dir.string() + ": cannot create the frame directory: " + error.message());
@@ -138,10 +139,11 @@ class ReplayRender {
   // What the renderer starts with: nothing for a watched directory, else the map (read
   // once: replay's collision map when it has one, shared rather than copied),
   // voxel-downsampled when asked, as load_point_cloud would.
-  static std::shared_ptr<const render::PointCloud> drawn_cloud(const ReplayRenderFlags& f) {
+  static std::shared_ptr<const render::PointCloud> drawn_cloud(const ReplayRenderFlags& f,
+                                                               std::shared_ptr<const render::PointCloud> loaded) {
     if (f.watched_dir) return std::make_shared<const render::PointCloud>();
-    if (!f.loaded) return std::make_shared<const render::PointCloud>(render::load_point_cloud(f.cloud, {f.voxel}));
-    return render::voxel_downsampled(f.loaded, f.voxel);
+    if (!loaded) return std::make_shared<const render::PointCloud>(render::load_point_cloud(f.cloud, {f.voxel}));
+    return render::voxel_downsampled(std::move(loaded), f.voxel);
   }
 
   // For --watch (handloco/vulkan/live_map.hpp), which swaps the clouds it draws.

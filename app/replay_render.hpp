@@ -127,7 +127,7 @@ class ReplayRender {
     options.dir = f.dir;
     options.every = f.every;
     parse_replay_size(f.size, &options.width, &options.height);
-    std::shared_ptr<const render::PointCloud> cloud = drawn_cloud(f, std::move(loaded));
+    const std::shared_ptr<const render::PointCloud> cloud = drawn_cloud(f, std::move(loaded));
     std::error_code error;
     std::filesystem::create_directories(f.dir, error);
     if (error) throw std::runtime_error(f.dir.string() + ": cannot create the frame directory: " + error.message());

@@ -184,13 +184,12 @@ void Pipeline::classify(const HandInput& input, Hand hand, std::int64_t t_ns) {
   // on every frame, since an onset needs them steady over the interlock's own
   // dwell (SteadyVerdict), not on its frame alone.
   const bool gated = out.decision.state == FilterState::Gated;
-  InterlockVerdict verdict{false, false};  // no hand: no motion starts
-  if (params_.interlock.enabled) {
-    InterlockVerdict fingers{false, false};
-    if (input.frame != nullptr && !gated) fingers = interlock_verdict(*input.frame, params_.interlock);
-    verdict = channel.steady_fingers.update(t_ns, !gated, fingers);
+  InterlockVerdict fingers{false, false};  // no usable hand: no motion starts
+  if (params_.interlock.enabled && input.frame != nullptr && !gated) {
+    fingers = interlock_verdict(*input.frame, params_.interlock);
   }
-  const Mode held = channel.onset_hold.apply(out.decision.mode, gated, params_.interlock.enabled ? &verdict : nullptr);
+  const Mode held =
+      channel.onset_hold.apply(out.decision.mode, t_ns, gated, params_.interlock.enabled ? &fingers : nullptr);
   out.interlocked = held != out.decision.mode;
   out.decision.mode = held;
   channel.applied_mode = out.decision.mode;

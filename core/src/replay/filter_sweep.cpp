@@ -96,16 +96,14 @@ GestureMetricsSummary measure_filter(const std::vector<LabelledSession>& session
     GestureFilter filter(params, max_frame_gap_ms);
     const std::int64_t start = session.front().evidence.t_ns;
     std::int64_t last = offset;
-    OnsetHold hold;  // as the pipe's channels
-    SteadyVerdict steady(labelled.interlock_dwell_ms, max_frame_gap_ms);
+    OnsetHold hold(labelled.interlock_dwell_ms, max_frame_gap_ms);  // as the pipe's channels
     for (const LabelledEvidence& e : session) {
       const GestureDecision& d = filter.update(e.evidence);
       const bool gated = d.state == FilterState::Gated;
-      std::optional<InterlockVerdict> verdict;
-      if (apply_interlock && e.interlock) verdict = steady.update(e.evidence.t_ns, !gated, *e.interlock);
-      const Mode applied = hold.apply(d.mode, gated, verdict ? &*verdict : nullptr);
+      const InterlockVerdict* fingers = apply_interlock && e.interlock ? &*e.interlock : nullptr;
+      const Mode applied = hold.apply(d.mode, e.evidence.t_ns, gated, fingers);
       last = offset + (e.evidence.t_ns - start);
-      metrics.add(last, e.label, applied, d.state != FilterState::Gated);
+      metrics.add(last, e.label, applied, !gated);
     }
     metrics.end_session(last);
     offset = last + 1'000'000'000;

@@ -115,20 +115,24 @@ class SteadyVerdict {
 // allow is held (Fixed), a motion under way passes.
 Mode hold_onset(Mode decided, Mode applied, const InterlockVerdict& verdict);
 
-// hold_onset over a stream of frames, keeping `applied` for it: the pipe's
-// channels and the filter sweep both step one, so the two cannot drift apart.
+// hold_onset over a stream of frames, keeping `applied` for it and the finger
+// states' runs (SteadyVerdict): the pipe's channels and the filter sweep both
+// step one, so the two cannot drift apart.
 class OnsetHold {
  public:
-  // The mode to apply: `decided` held or passed by `verdict` (nullptr: no
-  // check, `decided` passes), remembered as the reference unless the frame is
-  // `gated`.
-  Mode apply(Mode decided, bool gated, const InterlockVerdict* verdict) {
-    const Mode applied = verdict != nullptr ? hold_onset(decided, reference_, *verdict) : decided;
+  OnsetHold(double dwell_ms, double max_frame_gap_ms) : steady_(dwell_ms, max_frame_gap_ms) {}
+  // The mode to apply: `decided` held or passed by the fingers' steady verdict
+  // (`fingers`: this frame's own verdict; nullptr: no check, `decided`
+  // passes), remembered as the reference unless the frame is `gated`.
+  Mode apply(Mode decided, std::int64_t t_ns, bool gated, const InterlockVerdict* fingers) {
+    const Mode applied =
+        fingers != nullptr ? hold_onset(decided, reference_, steady_.update(t_ns, !gated, *fingers)) : decided;
     if (!gated) reference_ = applied;
     return applied;
   }
 
  private:
+  SteadyVerdict steady_;
   Mode reference_ = Mode::Fixed;  // the mode applied at the last frame the filter could use
 };
 

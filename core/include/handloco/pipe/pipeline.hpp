@@ -215,15 +215,15 @@ class Pipeline {
   struct Channel {
     explicit Channel(const PipelineParams& params)
         : filter(params.filter, params.timing.max_frame_gap_ms),
-          steady_fingers(params.interlock.dwell_ms, params.timing.max_frame_gap_ms) {}
+          onset_hold(params.interlock.dwell_ms, params.timing.max_frame_gap_ms) {}
     GestureFilter filter;
     Mode previous_mode = Mode::Fixed;  // the mode applied on the step before
     Mode applied_mode = Mode::Fixed;   // the filter's mode once the interlock has had its say
     // The interlock's hold on onsets; it compares with the mode applied at the
     // last frame the filter could use, so that a motion the filter resumes
-    // after a tracking gap is no new onset (gated frames are fixed but end nothing).
-    OnsetHold onset_hold{};
-    SteadyVerdict steady_fingers;  // the finger states over the interlock's dwell
+    // after a tracking gap is no new onset (gated frames are fixed but end
+    // nothing), and wants the fingers steady over the interlock's dwell.
+    OnsetHold onset_hold;
   };
   void classify(const HandInput& input, Hand hand, std::int64_t t_ns);
   void drive(Hand hand, const HandFrame* frame, const Pose* head, std::int64_t t_ns, bool arbitrated);

@@ -52,8 +52,8 @@ std::vector<LabelledSession> classify_captures(const std::vector<std::filesystem
 // The measures of one filter setting over all sessions (each starts a fresh
 // filter; latencies from the exact onsets where every session has them). With
 // `apply_interlock`, onsets are held until the frames' verdicts have allowed
-// them for the session's interlock_dwell_ms (SteadyVerdict, then OnsetHold,
-// as in the pipe); frames without a verdict hold nothing.
+// them for the session's interlock_dwell_ms (OnsetHold, as in the pipe);
+// frames without a verdict hold nothing.
 GestureMetricsSummary measure_filter(const std::vector<LabelledSession>& sessions, const GestureFilterParams& params,
                                      double max_frame_gap_ms, bool apply_interlock = true);
 

@@ -22,6 +22,7 @@ add_library(handloco_core
   src/pipe/home.cpp
   src/pipe/pipeline.cpp
   src/pipe/model_file.cpp
+  src/pipe/config_keys.cpp
   src/pipe/config.cpp
   # learn/: data sets, backprop and the reference recipe, metrics (argmax, at the filter's threshold,
   # calibration and its diagram), the guided recording's labels

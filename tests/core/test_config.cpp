@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 #include <fstream>
 
 #include "core/test_hands.hpp"
@@ -164,6 +165,62 @@ TEST(Config, OutOfRangeAndWrongTypeAreErrors) {
   what = error_of("{\"locomotion\": {\"collision\": {\n\n\"radius_m\": 0}}}", &line);
   EXPECT_EQ(line, 3);
   EXPECT_NE(what.find("locomotion.collision.radius_m: must be > 0 and <= 10, got 0"), std::string::npos) << what;
+}
+
+// Every key the defaults print is read and checked: walked from the printed
+// file, not from the reader's table, so a key printed but not read (or read
+// but not range-checked) fails here.
+TEST(Config, EveryPrintedKeyIsReadAndChecked) {
+  using ordered = nlohmann::ordered_json;
+  const ordered defaults = ordered::parse(config_text(default_config()));
+  std::size_t leaves = 0;
+  std::size_t objects = 0;
+  const auto dotted = [](const std::vector<std::string>& path) {
+    std::string text;
+    for (const std::string& key : path) text += (text.empty() ? "" : ".") + key;
+    return text;
+  };
+  // Sets the value at `path` in a copy of the defaults; returns its error and line.
+  const auto error_with = [&](const std::vector<std::string>& path, const ordered& value, std::int64_t& line) {
+    ordered doc = defaults;
+    ordered* at = &doc;
+    for (const std::string& key : path) at = &(*at)[key];
+    *at = value;
+    return error_of(doc.dump(2), &line);
+  };
+  std::function<void(const ordered&, std::vector<std::string>)> walk = [&](const ordered& j,
+                                                                            std::vector<std::string> path) {
+    if (j.is_object() && !(path.size() == 3 && path[2] == "view")) {
+      ++objects;
+      std::vector<std::string> unknown = path;
+      unknown.push_back("no_such_key");
+      std::int64_t line = 0;
+      EXPECT_NE(error_with(unknown, 1, line).find(dotted(unknown) + ": unknown key"), std::string::npos)
+          << dotted(unknown);
+      for (const auto& [key, value] : j.items()) {
+        std::vector<std::string> child = path;
+        child.push_back(key);
+        walk(value, child);
+      }
+      return;
+    }
+    if (path == std::vector<std::string>{"format"}) return;
+    ++leaves;
+    // A list is the wrong type for every key (a view must be an object or null).
+    std::int64_t line = 0;
+    const std::string what = error_with(path, ordered::array({1, 2}), line);
+    EXPECT_NE(what.find(dotted(path) + ": must be"), std::string::npos) << dotted(path) << " gave: " << what;
+    EXPECT_GT(line, 0) << dotted(path);
+    if (j.is_number()) {
+      EXPECT_NE(error_with(path, -1e9, line).find(dotted(path) + ": must be >"), std::string::npos) << dotted(path);
+      EXPECT_NE(error_with(path, 1e9, line).find(dotted(path) + ": must be >"), std::string::npos) << dotted(path);
+    }
+  };
+  walk(defaults, {});
+  // Every parameter and object printed today (the root counted): a key lost
+  // from the printed file shows here; a new one updates these and docs/comfort.md.
+  EXPECT_EQ(leaves, 64u);
+  EXPECT_EQ(objects, 15u);
 }
 
 TEST(Config, FormatAndSyntax) {

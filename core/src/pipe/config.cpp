@@ -5,12 +5,16 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
+#include <variant>
 #include <vector>
 
 #include "handloco/io/input_error.hpp"
 #include "handloco/io/json_document.hpp"
+#include "config_keys.hpp"
 
 namespace handloco {
 namespace {
@@ -43,29 +47,85 @@ std::int64_t line_of_key(std::string_view text, const std::vector<std::string>& 
   return 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
 }
 
-// Walks the document with key paths for the messages.
+// Reads values at key paths, failing with the file, the line and the path.
 class Reader {
  public:
+  using Path = std::vector<std::string>;
+
   Reader(std::string source, std::string_view text) : source_(std::move(source)), text_(text) {}
 
-  [[noreturn]] void fail(const std::vector<std::string>& path, const std::string& what) const {
+  [[noreturn]] void fail(const Path& path, const std::string& what) const {
     std::string dotted;
     for (const std::string& key : path) dotted += (dotted.empty() ? "" : ".") + key;
     throw InputError(source_, line_of_key(text_, path), (dotted.empty() ? "" : dotted + ": ") + what);
   }
 
   // `j` must be an object with only `known` keys.
-  void object(const json& j, const std::vector<std::string>& path, std::initializer_list<std::string_view> known) const {
+  void object(const json& j, const Path& path, const std::vector<std::string>& known) const {
     if (!j.is_object()) fail(path, "must be an object, got " + j.dump());
     for (const auto& [key, value] : j.items()) {
       if (std::find(known.begin(), known.end(), key) == known.end()) {
         std::string list;
-        for (std::string_view k : known) list += (list.empty() ? "" : ", ") + std::string(k);
-        std::vector<std::string> at = path;
-        at.push_back(key);
-        fail(at, "unknown key (known here: " + list + ")");
+        for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+        fail(with(path, key), "unknown key (known here: " + list + ")");
       }
     }
+  }
+
+  bool boolean(const json& j, const Path& path) const {
+    if (!j.is_boolean()) fail(path, "must be true or false, got " + j.dump());
+    return j.get<bool>();
+  }
+
+  double number(const json& j, const Path& path, const config_keys::Number& range) const {
+    if (!j.is_number()) fail(path, "must be a number, got " + j.dump());
+    const double x = j.get<double>();
+    const bool low_ok = range.min_exclusive ? x > range.min : x >= range.min;
+    if (!std::isfinite(x) || !low_ok || x > range.max) {
+      std::ostringstream message;
+      message << "must be " << (range.min_exclusive ? "> " : ">= ") << range.min << " and <= " << range.max
+              << ", got " << j.dump();
+      fail(path, message.str());
+    }
+    return x;
+  }
+
+  void choice(const json& j, const Path& path, const config_keys::Choice& choice, PipelineParams& p) const {
+    if (!j.is_string() || !choice.set(p, j.get<std::string>())) {
+      fail(path, "must be one of " + choice.choices + ", got " + j.dump());
+    }
+  }
+
+  // An array of exactly N finite numbers, each within +-limit.
+  template <std::size_t N>
+  std::array<double, N> numbers(const json& j, const Path& path, double limit) const {
+    const std::string want = "must be an array of " + std::to_string(N) + " numbers, got ";
+    if (!j.is_array() || j.size() != N) fail(path, want + j.dump());
+    std::array<double, N> out{};
+    for (std::size_t i = 0; i < N; ++i) {
+      const json& x = j[i];
+      if (!x.is_number() || !std::isfinite(x.get<double>()) || std::abs(x.get<double>()) > limit) {
+        fail(path, want + j.dump());
+      }
+      out[i] = x.get<double>();
+    }
+    return out;
+  }
+
+  // A pose, or nullopt for null (the start view).
+  std::optional<Pose> optional_pose(const json& j, const Path& path) const {
+    if (j.is_null()) return std::nullopt;
+    object(j, path, {"position", "orientation"});
+    std::array<double, 3> position{0.0, 0.0, 0.0};
+    std::array<double, 4> orientation{0.0, 0.0, 0.0, 1.0};
+    if (const json* at = find(j, "position")) position = numbers<3>(*at, with(path, "position"), 1e6);
+    if (const json* at = find(j, "orientation")) orientation = numbers<4>(*at, with(path, "orientation"), 1e6);
+    const double norm = std::hypot(orientation[0], orientation[1], orientation[2]) + std::abs(orientation[3]);
+    if (!(norm > 1e-6)) fail(with(path, "orientation"), "must be a rotation quaternion [x, y, z, w], not zero");
+    Pose view;
+    view.position = Eigen::Vector3d(position[0], position[1], position[2]);
+    view.orientation = Eigen::Quaterniond(orientation[3], orientation[0], orientation[1], orientation[2]).normalized();
+    return view;
   }
 
   static const json* find(const json& j, std::string_view key) {
@@ -73,58 +133,7 @@ class Reader {
     return it == j.end() ? nullptr : &*it;
   }
 
-  void boolean(const json& parent, const std::vector<std::string>& path, std::string_view key, bool& out) const {
-    const json* j = find(parent, key);
-    if (j == nullptr) return;
-    if (!j->is_boolean()) fail(with(path, key), "must be true or false, got " + j->dump());
-    out = j->get<bool>();
-  }
-
-  // A number in [min, max], or (min, max] when min_exclusive.
-  void number(const json& parent, const std::vector<std::string>& path, std::string_view key, double& out,
-              double min, double max, bool min_exclusive = false) const {
-    const json* j = find(parent, key);
-    if (j == nullptr) return;
-    if (!j->is_number()) fail(with(path, key), "must be a number, got " + j->dump());
-    const double x = j->get<double>();
-    const bool low_ok = min_exclusive ? x > min : x >= min;
-    if (!std::isfinite(x) || !low_ok || x > max) {
-      std::ostringstream range;
-      range << "must be " << (min_exclusive ? "> " : ">= ") << min << " and <= " << max << ", got " << j->dump();
-      fail(with(path, key), range.str());
-    }
-    out = x;
-  }
-
-  template <typename T, typename Parse>
-  void name(const json& parent, const std::vector<std::string>& path, std::string_view key, T& out, Parse parse,
-            const char* choices) const {
-    const json* j = find(parent, key);
-    if (j == nullptr) return;
-    if (!j->is_string()) fail(with(path, key), std::string("must be one of ") + choices + ", got " + j->dump());
-    const auto value = parse(j->get<std::string>());
-    if (!value) fail(with(path, key), std::string("must be one of ") + choices + ", got " + j->dump());
-    out = *value;
-  }
-
-  // An array of exactly out.size() finite numbers, each within +-limit.
-  template <std::size_t N>
-  void numbers(const json& parent, const std::vector<std::string>& path, std::string_view key,
-               std::array<double, N>& out, double limit) const {
-    const json* j = find(parent, key);
-    if (j == nullptr) return;
-    const std::string want = "must be an array of " + std::to_string(N) + " numbers, got ";
-    if (!j->is_array() || j->size() != N) fail(with(path, key), want + j->dump());
-    for (std::size_t i = 0; i < N; ++i) {
-      const json& x = (*j)[i];
-      if (!x.is_number() || !std::isfinite(x.get<double>()) || std::abs(x.get<double>()) > limit) {
-        fail(with(path, key), want + j->dump());
-      }
-      out[i] = x.get<double>();
-    }
-  }
-
-  static std::vector<std::string> with(std::vector<std::string> path, std::string_view key) {
+  static Path with(Path path, std::string_view key) {
     path.emplace_back(key);
     return path;
   }
@@ -134,26 +143,53 @@ class Reader {
   std::string_view text_;
 };
 
-constexpr double kMaxMs = 60'000.0;
-
-void read_one_euro(const Reader& r, const json& parent, const std::vector<std::string>& path, std::string_view key,
-                   OneEuroParams& p) {
-  const json* j = Reader::find(parent, key);
-  if (j == nullptr) return;
-  const auto at = Reader::with(path, key);
-  r.object(*j, at, {"min_cutoff_hz", "beta", "derivative_cutoff_hz"});
-  r.number(*j, at, "min_cutoff_hz", p.min_cutoff_hz, 0.0, 1000.0, true);
-  r.number(*j, at, "beta", p.beta, 0.0, 1e6);
-  r.number(*j, at, "derivative_cutoff_hz", p.derivative_cutoff_hz, 0.0, 1000.0, true);
+// The names one level below `prefix` in the key table, in its order, and
+// whether each is an object of keys (true) or a key.
+std::vector<std::pair<std::string, bool>> children_of(const Reader::Path& prefix) {
+  std::vector<std::pair<std::string, bool>> children;
+  for (const config_keys::Key& key : config_keys::all()) {
+    if (key.path.size() <= prefix.size() || !std::equal(prefix.begin(), prefix.end(), key.path.begin())) continue;
+    const std::string& name = key.path[prefix.size()];
+    const bool is_object = key.path.size() > prefix.size() + 1;
+    auto it = std::find_if(children.begin(), children.end(), [&name](const auto& child) { return child.first == name; });
+    if (it == children.end()) {
+      children.emplace_back(name, is_object);
+    } else {
+      it->second = it->second || is_object;
+    }
+  }
+  return children;
 }
 
-ordered one_euro_json(const OneEuroParams& p) {
-  ordered j;
-  j["min_cutoff_hz"] = p.min_cutoff_hz;
-  j["beta"] = p.beta;
-  j["derivative_cutoff_hz"] = p.derivative_cutoff_hz;
-  return j;
+// Every object on the way to a key must be one, with only the table's keys.
+void check_objects(const Reader& r, const json& j, const Reader::Path& path) {
+  const auto children = children_of(path);
+  std::vector<std::string> known;
+  if (path.empty()) known.emplace_back("format");
+  for (const auto& [name, is_object] : children) known.push_back(name);
+  r.object(j, path, known);
+  for (const auto& [name, is_object] : children) {
+    const json* child = Reader::find(j, name);
+    if (is_object && child != nullptr) check_objects(r, *child, Reader::with(path, name));
+  }
 }
+
+// The value at `path` in a document whose objects check_objects() has passed.
+const json* value_at(const json& doc, const Reader::Path& path) {
+  const json* at = &doc;
+  for (const std::string& name : path) {
+    at = Reader::find(*at, name);
+    if (at == nullptr) return nullptr;
+  }
+  return at;
+}
+
+template <typename... Visitors>
+struct overloaded : Visitors... {
+  using Visitors::operator()...;
+};
+template <typename... Visitors>
+overloaded(Visitors...) -> overloaded<Visitors...>;
 
 }  // namespace
 
@@ -197,99 +233,28 @@ PipelineParams default_config() {
   return p;
 }
 
-nlohmann::ordered_json config_to_json(const PipelineParams& p) {
+nlohmann::ordered_json config_to_json(const PipelineParams& params) {
+  PipelineParams p = params;  // the keys' accessors take a mutable one
   ordered j;
   j["format"] = std::string(kConfigFormat);
-  j["hand"] = std::string(hand_choice_name(p.hand));
-  j["handover_ms"] = p.handover_ms;
-  j["timing"] = ordered{{"max_frame_gap_ms", p.timing.max_frame_gap_ms}};
-  j["quality"] = ordered{{"untracked_wrist_is_low_confidence", p.untracked_wrist_is_low_confidence}};
-
-  ordered interlock;
-  interlock["enabled"] = p.interlock.enabled;
-  interlock["fist_min_flexion_deg"] = p.interlock.fist_min_flexion_deg;
-  interlock["fist_min_middle_joint_deg"] = p.interlock.fist_min_middle_joint_deg;
-  interlock["pointing_index_max_flexion_deg"] = p.interlock.pointing_index_max_flexion_deg;
-  interlock["pointing_others_min_flexion_deg"] = p.interlock.pointing_others_min_flexion_deg;
-  interlock["dwell_ms"] = p.interlock.dwell_ms;
-  j["interlock"] = interlock;
-
-  ordered filter;
-  filter["enabled"] = p.filter.enabled;
-  filter["enter_probability"] = p.filter.enter_probability;
-  filter["exit_probability"] = p.filter.exit_probability;
-  filter["dwell_ms"] = p.filter.dwell_ms;
-  filter["exit_dwell_ms"] = p.filter.exit_dwell_ms;
-  filter["resume_window_ms"] = p.filter.resume_window_ms;
-  filter["probability_time_constant_ms"] = p.filter.probability_time_constant_ms;
-  j["gesture_filter"] = filter;
-
-  ordered smoothing;
-  smoothing["enabled"] = p.smoothing.enabled;
-  smoothing["position"] = one_euro_json(p.smoothing.position);
-  smoothing["orientation"] = one_euro_json(p.smoothing.orientation);
-  j["smoothing"] = smoothing;
-
-  const LocomotionParams& l = p.locomotion;
-  ordered loco;
-  loco["direction"] = std::string(direction_name(l.direction));
-  loco["rotation_frame"] = std::string(rotation_frame_name(l.rotation_frame));
-  loco["rotation_axes"] = std::string(rotation_axes_name(l.rotation_axes));
-  loco["fist_mode"] = std::string(fist_mode_name(l.fist_mode));
-  loco["translation_gain"] = l.translation_gain;
-  loco["rotation_gain"] = l.rotation_gain;
-  ordered speed;
-  speed["enabled"] = l.speed_gain.enabled;
-  speed["slow_speed_mps"] = l.speed_gain.slow_speed_mps;
-  speed["fast_speed_mps"] = l.speed_gain.fast_speed_mps;
-  speed["slow_factor"] = l.speed_gain.slow_factor;
-  speed["fast_factor"] = l.speed_gain.fast_factor;
-  speed["slow_angular_speed_dps"] = l.speed_gain.slow_angular_speed_dps;
-  speed["fast_angular_speed_dps"] = l.speed_gain.fast_angular_speed_dps;
-  speed["slow_angular_factor"] = l.speed_gain.slow_angular_factor;
-  speed["fast_angular_factor"] = l.speed_gain.fast_angular_factor;
-  loco["speed_gain"] = speed;
-  loco["pivot_about_head"] = l.pivot_about_head;
-  loco["level_horizon"] = l.level_horizon;
-  ordered collision;
-  collision["enabled"] = p.collision.enabled;
-  collision["radius_m"] = p.collision.radius_m;
-  collision["margin_m"] = p.collision.margin_m;
-  loco["collision"] = collision;
-  loco["rotation_pivot"] = std::string(rotation_pivot_name(p.orbit.pivot));
-  loco["orbit"] = ordered{{"cone_half_angle_deg", p.orbit.cone_half_angle_deg}, {"max_range_m", p.orbit.max_range_m}};
-  const HomeParams& h = p.home;
-  ordered home{{"enabled", h.enabled},
-               {"max_fist_ms", h.max_fist_ms},
-               {"window_ms", h.window_ms},
-               {"max_wrist_travel_m", h.max_wrist_travel_m},
-               {"glide_ms", h.glide_ms},
-               {"min_median_fist_probability", h.min_median_fist_probability}};
-  if (p.home.view) {
-    const Pose& v = *p.home.view;
-    home["view"] = ordered{{"position", {v.position.x(), v.position.y(), v.position.z()}},
-                           {"orientation", {v.orientation.x(), v.orientation.y(), v.orientation.z(), v.orientation.w()}}};
-  } else {
-    home["view"] = nullptr;  // the start view
+  for (const config_keys::Key& key : config_keys::all()) {
+    ordered* parent = &j;
+    for (std::size_t i = 0; i + 1 < key.path.size(); ++i) parent = &(*parent)[key.path[i]];
+    (*parent)[key.path.back()] = std::visit(
+        overloaded{
+            [&p](const config_keys::Boolean& k) { return ordered(k.of(p)); },
+            [&p](const config_keys::Number& k) { return ordered(k.of(p)); },
+            [&p](const config_keys::Choice& k) { return ordered(k.get(p)); },
+            [&p](const config_keys::OptionalPose& k) {
+              const std::optional<Pose>& view = k.of(p);
+              if (!view) return ordered(nullptr);  // the start view
+              const Eigen::Vector3d& x = view->position;
+              const Eigen::Quaterniond& q = view->orientation;
+              return ordered{{"position", {x.x(), x.y(), x.z()}}, {"orientation", {q.x(), q.y(), q.z(), q.w()}}};
+            },
+        },
+        key.value);
   }
-  loco["home"] = home;
-  j["locomotion"] = loco;
-
-  const ComfortParams& c = p.comfort;
-  ordered comfort;
-  comfort["enabled"] = c.enabled;
-  comfort["max_linear_speed_mps"] = c.max_linear_speed_mps;
-  comfort["max_linear_acceleration_mps2"] = c.max_linear_acceleration_mps2;
-  comfort["max_angular_speed_dps"] = c.max_angular_speed_dps;
-  comfort["decelerate_on_stop"] = c.decelerate_on_stop;
-  ordered vignette;
-  vignette["enabled"] = c.vignette.enabled;
-  vignette["start_linear_speed_mps"] = c.vignette.start_linear_speed_mps;
-  vignette["full_linear_speed_mps"] = c.vignette.full_linear_speed_mps;
-  vignette["start_angular_speed_dps"] = c.vignette.start_angular_speed_dps;
-  vignette["full_angular_speed_dps"] = c.vignette.full_angular_speed_dps;
-  comfort["vignette"] = vignette;
-  j["comfort"] = comfort;
   return j;
 }
 
@@ -298,174 +263,30 @@ std::string config_text(const PipelineParams& params) { return config_to_json(pa
 PipelineParams parse_config(const json& doc, const std::string& source_name, std::string_view text) {
   const Reader r(source_name, text);
   PipelineParams p = default_config();
-  r.object(doc, {},
-           {"format", "hand", "handover_ms", "timing", "quality", "interlock", "gesture_filter", "smoothing", "locomotion",
-            "comfort"});
+  check_objects(r, doc, {});
   if (const json* f = Reader::find(doc, "format")) {
     if (!f->is_string() || f->get<std::string>() != kConfigFormat) {
       r.fail({"format"}, "unsupported " + f->dump() + "; this build reads \"" + std::string(kConfigFormat) + "\"");
     }
   }
-  r.name(doc, {}, "hand", p.hand, hand_choice_from_name, "\"left\", \"right\", \"either\"");
-  r.number(doc, {}, "handover_ms", p.handover_ms, 0.0, kMaxMs);
-
-  if (const json* t = Reader::find(doc, "timing")) {
-    r.object(*t, {"timing"}, {"max_frame_gap_ms"});
-    r.number(*t, {"timing"}, "max_frame_gap_ms", p.timing.max_frame_gap_ms, 0.0, 10'000.0, true);
+  for (const config_keys::Key& key : config_keys::all()) {
+    const json* j = value_at(doc, key.path);
+    if (j == nullptr) continue;  // the default stays
+    std::visit(overloaded{
+                   [&](const config_keys::Boolean& k) { k.of(p) = r.boolean(*j, key.path); },
+                   [&](const config_keys::Number& k) { k.of(p) = r.number(*j, key.path, k); },
+                   [&](const config_keys::Choice& k) { r.choice(*j, key.path, k, p); },
+                   [&](const config_keys::OptionalPose& k) { k.of(p) = r.optional_pose(*j, key.path); },
+               },
+               key.value);
   }
-  if (const json* q = Reader::find(doc, "quality")) {
-    r.object(*q, {"quality"}, {"untracked_wrist_is_low_confidence"});
-    r.boolean(*q, {"quality"}, "untracked_wrist_is_low_confidence", p.untracked_wrist_is_low_confidence);
-  }
-  if (const json* i = Reader::find(doc, "interlock")) {
-    const std::vector<std::string> at{"interlock"};
-    r.object(*i, at, {"enabled", "fist_min_flexion_deg", "fist_min_middle_joint_deg", "pointing_index_max_flexion_deg",
-                      "pointing_others_min_flexion_deg", "dwell_ms"});
-    r.boolean(*i, at, "enabled", p.interlock.enabled);
-    r.number(*i, at, "fist_min_flexion_deg", p.interlock.fist_min_flexion_deg, 0.0, 360.0);
-    r.number(*i, at, "fist_min_middle_joint_deg", p.interlock.fist_min_middle_joint_deg, 0.0, 360.0);
-    r.number(*i, at, "pointing_index_max_flexion_deg", p.interlock.pointing_index_max_flexion_deg, 0.0, 360.0);
-    r.number(*i, at, "pointing_others_min_flexion_deg", p.interlock.pointing_others_min_flexion_deg, 0.0, 360.0);
-    r.number(*i, at, "dwell_ms", p.interlock.dwell_ms, 0.0, 10'000.0);
-  }
-  if (const json* g = Reader::find(doc, "gesture_filter")) {
-    const std::vector<std::string> at{"gesture_filter"};
-    r.object(*g, at, {"enabled", "enter_probability", "exit_probability", "dwell_ms", "exit_dwell_ms",
-                      "resume_window_ms", "probability_time_constant_ms"});
-    r.boolean(*g, at, "enabled", p.filter.enabled);
-    r.number(*g, at, "enter_probability", p.filter.enter_probability, 0.0, 1.0, true);
-    r.number(*g, at, "exit_probability", p.filter.exit_probability, 0.0, 1.0);
-    r.number(*g, at, "dwell_ms", p.filter.dwell_ms, 0.0, 10'000.0);
-    r.number(*g, at, "exit_dwell_ms", p.filter.exit_dwell_ms, 0.0, 10'000.0);
-    r.number(*g, at, "resume_window_ms", p.filter.resume_window_ms, 0.0, kMaxMs);
-    r.number(*g, at, "probability_time_constant_ms", p.filter.probability_time_constant_ms, 0.0, 1000.0);
-  }
-  if (p.filter.exit_probability > p.filter.enter_probability) {
-    r.fail({"gesture_filter", "exit_probability"},
-           "must be <= enter_probability (" + json(p.filter.enter_probability).dump() + "), got " +
-               json(p.filter.exit_probability).dump());
-  }
-  if (const json* s = Reader::find(doc, "smoothing")) {
-    const std::vector<std::string> at{"smoothing"};
-    r.object(*s, at, {"enabled", "position", "orientation"});
-    r.boolean(*s, at, "enabled", p.smoothing.enabled);
-    read_one_euro(r, *s, at, "position", p.smoothing.position);
-    read_one_euro(r, *s, at, "orientation", p.smoothing.orientation);
-  }
-  if (const json* l = Reader::find(doc, "locomotion")) {
-    const std::vector<std::string> at{"locomotion"};
-    LocomotionParams& lp = p.locomotion;
-    r.object(*l, at, {"direction", "rotation_frame", "rotation_axes", "fist_mode", "translation_gain", "rotation_gain",
-                      "speed_gain", "pivot_about_head", "level_horizon", "collision", "rotation_pivot", "orbit",
-                      "home"});
-    r.name(*l, at, "rotation_pivot", p.orbit.pivot, rotation_pivot_from_name, "\"head\", \"pointed\"");
-    r.name(*l, at, "direction", lp.direction, direction_from_name, "\"viewpoint\", \"world\"");
-    r.name(*l, at, "rotation_frame", lp.rotation_frame, rotation_frame_from_name, "\"tracking\", \"reference\"");
-    r.name(*l, at, "rotation_axes", lp.rotation_axes, rotation_axes_from_name, "\"full\", \"yaw\", \"yaw_pitch\"");
-    r.name(*l, at, "fist_mode", lp.fist_mode, fist_mode_from_name, "\"translate\", \"translate_yaw\"");
-    r.number(*l, at, "translation_gain", lp.translation_gain, 0.0, 100.0, true);
-    r.number(*l, at, "rotation_gain", lp.rotation_gain, 0.0, 100.0, true);
-    r.boolean(*l, at, "pivot_about_head", lp.pivot_about_head);
-    r.boolean(*l, at, "level_horizon", lp.level_horizon);
-    if (const json* s = Reader::find(*l, "speed_gain")) {
-      const std::vector<std::string> sat{"locomotion", "speed_gain"};
-      SpeedGainParams& sg = lp.speed_gain;
-      r.object(*s, sat, {"enabled", "slow_speed_mps", "fast_speed_mps", "slow_factor", "fast_factor",
-                         "slow_angular_speed_dps", "fast_angular_speed_dps", "slow_angular_factor",
-                         "fast_angular_factor"});
-      r.boolean(*s, sat, "enabled", sg.enabled);
-      r.number(*s, sat, "slow_speed_mps", sg.slow_speed_mps, 0.0, 100.0);
-      r.number(*s, sat, "fast_speed_mps", sg.fast_speed_mps, 0.0, 100.0, true);
-      r.number(*s, sat, "slow_factor", sg.slow_factor, 0.0, 100.0, true);
-      r.number(*s, sat, "fast_factor", sg.fast_factor, 0.0, 100.0, true);
-      r.number(*s, sat, "slow_angular_speed_dps", sg.slow_angular_speed_dps, 0.0, 36'000.0);
-      r.number(*s, sat, "fast_angular_speed_dps", sg.fast_angular_speed_dps, 0.0, 36'000.0, true);
-      r.number(*s, sat, "slow_angular_factor", sg.slow_angular_factor, 0.0, 100.0, true);
-      r.number(*s, sat, "fast_angular_factor", sg.fast_angular_factor, 0.0, 100.0, true);
-    }
-    if (const json* c = Reader::find(*l, "collision")) {
-      const std::vector<std::string> cat{"locomotion", "collision"};
-      r.object(*c, cat, {"enabled", "radius_m", "margin_m"});
-      r.boolean(*c, cat, "enabled", p.collision.enabled);
-      r.number(*c, cat, "radius_m", p.collision.radius_m, 0.0, 10.0, true);
-      r.number(*c, cat, "margin_m", p.collision.margin_m, 0.0, 1000.0);
-    }
-    if (const json* o = Reader::find(*l, "orbit")) {
-      const std::vector<std::string> oat{"locomotion", "orbit"};
-      r.object(*o, oat, {"cone_half_angle_deg", "max_range_m"});
-      r.number(*o, oat, "cone_half_angle_deg", p.orbit.cone_half_angle_deg, 0.0, 45.0, true);
-      r.number(*o, oat, "max_range_m", p.orbit.max_range_m, 0.0, 1000.0, true);
-    }
-    if (const json* h = Reader::find(*l, "home")) {
-      const std::vector<std::string> hat{"locomotion", "home"};
-      r.object(*h, hat,
-               {"enabled", "max_fist_ms", "window_ms", "max_wrist_travel_m", "glide_ms", "min_median_fist_probability",
-                "view"});
-      if (const json* v = Reader::find(*h, "view"); v != nullptr && !v->is_null()) {
-        const std::vector<std::string> vat{"locomotion", "home", "view"};
-        r.object(*v, vat, {"position", "orientation"});
-        std::array<double, 3> position{0.0, 0.0, 0.0};
-        std::array<double, 4> orientation{0.0, 0.0, 0.0, 1.0};
-        r.numbers(*v, vat, "position", position, 1e6);
-        r.numbers(*v, vat, "orientation", orientation, 1e6);
-        const double norm = std::hypot(orientation[0], orientation[1], orientation[2]) + std::abs(orientation[3]);
-        if (!(norm > 1e-6)) r.fail(Reader::with(vat, "orientation"), "must be a rotation quaternion [x, y, z, w], not zero");
-        Pose view;
-        view.position = Eigen::Vector3d(position[0], position[1], position[2]);
-        view.orientation = Eigen::Quaterniond(orientation[3], orientation[0], orientation[1], orientation[2]).normalized();
-        p.home.view = view;
-      } else if (v != nullptr) {
-        p.home.view.reset();
-      }
-      r.boolean(*h, hat, "enabled", p.home.enabled);
-      r.number(*h, hat, "max_fist_ms", p.home.max_fist_ms, 0.0, 10'000.0, true);
-      r.number(*h, hat, "window_ms", p.home.window_ms, 0.0, 10'000.0, true);
-      r.number(*h, hat, "max_wrist_travel_m", p.home.max_wrist_travel_m, 0.0, 1.0, true);
-      r.number(*h, hat, "glide_ms", p.home.glide_ms, 0.0, 60'000.0, true);
-      r.number(*h, hat, "min_median_fist_probability", p.home.min_median_fist_probability, 0.0, 1.0, true);
-    }
-    const SpeedGainParams& sg = lp.speed_gain;
-    if (sg.fast_speed_mps <= sg.slow_speed_mps) {
-      r.fail({"locomotion", "speed_gain", "fast_speed_mps"},
-             "must be > slow_speed_mps (" + json(sg.slow_speed_mps).dump() + "), got " + json(sg.fast_speed_mps).dump());
-    }
-    if (sg.fast_angular_speed_dps <= sg.slow_angular_speed_dps) {
-      r.fail({"locomotion", "speed_gain", "fast_angular_speed_dps"},
-             "must be > slow_angular_speed_dps (" + json(sg.slow_angular_speed_dps).dump() + "), got " +
-                 json(sg.fast_angular_speed_dps).dump());
-    }
-  }
-  if (const json* c = Reader::find(doc, "comfort")) {
-    const std::vector<std::string> at{"comfort"};
-    ComfortParams& cp = p.comfort;
-    r.object(*c, at, {"enabled", "max_linear_speed_mps", "max_linear_acceleration_mps2", "max_angular_speed_dps",
-                      "decelerate_on_stop", "vignette"});
-    r.boolean(*c, at, "enabled", cp.enabled);
-    r.number(*c, at, "max_linear_speed_mps", cp.max_linear_speed_mps, 0.0, 100.0, true);
-    r.number(*c, at, "max_linear_acceleration_mps2", cp.max_linear_acceleration_mps2, 0.0, 1000.0, true);
-    r.number(*c, at, "max_angular_speed_dps", cp.max_angular_speed_dps, 0.0, 36'000.0, true);
-    r.boolean(*c, at, "decelerate_on_stop", cp.decelerate_on_stop);
-    if (const json* v = Reader::find(*c, "vignette")) {
-      const std::vector<std::string> vat{"comfort", "vignette"};
-      VignetteParams& vp = cp.vignette;
-      r.object(*v, vat, {"enabled", "start_linear_speed_mps", "full_linear_speed_mps", "start_angular_speed_dps",
-                         "full_angular_speed_dps"});
-      r.boolean(*v, vat, "enabled", vp.enabled);
-      r.number(*v, vat, "start_linear_speed_mps", vp.start_linear_speed_mps, 0.0, 100.0);
-      r.number(*v, vat, "full_linear_speed_mps", vp.full_linear_speed_mps, 0.0, 100.0, true);
-      r.number(*v, vat, "start_angular_speed_dps", vp.start_angular_speed_dps, 0.0, 36'000.0);
-      r.number(*v, vat, "full_angular_speed_dps", vp.full_angular_speed_dps, 0.0, 36'000.0, true);
-    }
-    const VignetteParams& vp = cp.vignette;
-    if (vp.full_linear_speed_mps <= vp.start_linear_speed_mps) {
-      r.fail({"comfort", "vignette", "full_linear_speed_mps"}, "must be > start_linear_speed_mps (" +
-                                                                   json(vp.start_linear_speed_mps).dump() + "), got " +
-                                                                   json(vp.full_linear_speed_mps).dump());
-    }
-    if (vp.full_angular_speed_dps <= vp.start_angular_speed_dps) {
-      r.fail({"comfort", "vignette", "full_angular_speed_dps"}, "must be > start_angular_speed_dps (" +
-                                                                    json(vp.start_angular_speed_dps).dump() +
-                                                                    "), got " + json(vp.full_angular_speed_dps).dump());
+  for (const config_keys::Ordering& pair : config_keys::orderings()) {
+    const double checked = std::get<config_keys::Number>(config_keys::find(pair.checked)->value).of(p);
+    const double bound = std::get<config_keys::Number>(config_keys::find(pair.bound)->value).of(p);
+    const bool holds = pair.relation == "<=" ? checked <= bound : checked > bound;
+    if (!holds) {
+      r.fail(pair.checked, "must be " + pair.relation + " " + pair.bound.back() + " (" + json(bound).dump() +
+                               "), got " + json(checked).dump());
     }
   }
   // Everything validate() checks has been checked above with key paths; this is a backstop.

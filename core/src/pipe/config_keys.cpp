@@ -1,0 +1,196 @@
+// The configuration file's keys; config_keys.hpp says why they are one table.
+// Ranges: docs/comfort.md lists each with its unit and default.
+
+#include "config_keys.hpp"
+
+#include <algorithm>
+
+namespace handloco::config_keys {
+namespace {
+
+constexpr double kMaxMs = 60'000.0;
+constexpr double kMaxDps = 36'000.0;
+
+// An enum read and written by its name functions.
+template <typename T>
+Choice choice(T& (*of)(PipelineParams&), std::string_view (*name)(T), std::optional<T> (*parse)(std::string_view),
+              std::string choices) {
+  return Choice{[of, name](PipelineParams& p) { return std::string(name(of(p))); },
+                [of, parse](PipelineParams& p, std::string_view text) {
+                  const std::optional<T> value = parse(text);
+                  if (value) of(p) = *value;
+                  return value.has_value();
+                },
+                std::move(choices)};
+}
+
+using P = PipelineParams;
+
+std::vector<Key> one_euro_keys(const std::string& which, double& (*min_cutoff)(P&), double& (*beta)(P&),
+                               double& (*derivative_cutoff)(P&)) {
+  return {{{"smoothing", which, "min_cutoff_hz"}, Number{min_cutoff, 0.0, 1000.0, true}},
+          {{"smoothing", which, "beta"}, Number{beta, 0.0, 1e6}},
+          {{"smoothing", which, "derivative_cutoff_hz"}, Number{derivative_cutoff, 0.0, 1000.0, true}}};
+}
+
+std::vector<Key> make_keys() {
+  std::vector<Key> keys{
+      {{"hand"},
+       choice<HandChoice>([](P& p) -> HandChoice& { return p.hand; }, hand_choice_name, hand_choice_from_name,
+                          "\"left\", \"right\", \"either\"")},
+      {{"handover_ms"}, Number{[](P& p) -> double& { return p.handover_ms; }, 0.0, kMaxMs}},
+      {{"timing", "max_frame_gap_ms"},
+       Number{[](P& p) -> double& { return p.timing.max_frame_gap_ms; }, 0.0, 10'000.0, true}},
+      {{"quality", "untracked_wrist_is_low_confidence"},
+       Boolean{[](P& p) -> bool& { return p.untracked_wrist_is_low_confidence; }}},
+
+      {{"interlock", "enabled"}, Boolean{[](P& p) -> bool& { return p.interlock.enabled; }}},
+      {{"interlock", "fist_min_flexion_deg"},
+       Number{[](P& p) -> double& { return p.interlock.fist_min_flexion_deg; }, 0.0, 360.0}},
+      {{"interlock", "fist_min_middle_joint_deg"},
+       Number{[](P& p) -> double& { return p.interlock.fist_min_middle_joint_deg; }, 0.0, 360.0}},
+      {{"interlock", "pointing_index_max_flexion_deg"},
+       Number{[](P& p) -> double& { return p.interlock.pointing_index_max_flexion_deg; }, 0.0, 360.0}},
+      {{"interlock", "pointing_others_min_flexion_deg"},
+       Number{[](P& p) -> double& { return p.interlock.pointing_others_min_flexion_deg; }, 0.0, 360.0}},
+      {{"interlock", "dwell_ms"}, Number{[](P& p) -> double& { return p.interlock.dwell_ms; }, 0.0, 10'000.0}},
+
+      {{"gesture_filter", "enabled"}, Boolean{[](P& p) -> bool& { return p.filter.enabled; }}},
+      {{"gesture_filter", "enter_probability"},
+       Number{[](P& p) -> double& { return p.filter.enter_probability; }, 0.0, 1.0, true}},
+      {{"gesture_filter", "exit_probability"},
+       Number{[](P& p) -> double& { return p.filter.exit_probability; }, 0.0, 1.0}},
+      {{"gesture_filter", "dwell_ms"}, Number{[](P& p) -> double& { return p.filter.dwell_ms; }, 0.0, 10'000.0}},
+      {{"gesture_filter", "exit_dwell_ms"},
+       Number{[](P& p) -> double& { return p.filter.exit_dwell_ms; }, 0.0, 10'000.0}},
+      {{"gesture_filter", "resume_window_ms"},
+       Number{[](P& p) -> double& { return p.filter.resume_window_ms; }, 0.0, kMaxMs}},
+      {{"gesture_filter", "probability_time_constant_ms"},
+       Number{[](P& p) -> double& { return p.filter.probability_time_constant_ms; }, 0.0, 1000.0}},
+
+      {{"smoothing", "enabled"}, Boolean{[](P& p) -> bool& { return p.smoothing.enabled; }}},
+  };
+  const auto append = [&keys](std::vector<Key> more) {
+    for (Key& key : more) keys.push_back(std::move(key));
+  };
+  append(one_euro_keys(
+      "position", [](P& p) -> double& { return p.smoothing.position.min_cutoff_hz; },
+      [](P& p) -> double& { return p.smoothing.position.beta; },
+      [](P& p) -> double& { return p.smoothing.position.derivative_cutoff_hz; }));
+  append(one_euro_keys(
+      "orientation", [](P& p) -> double& { return p.smoothing.orientation.min_cutoff_hz; },
+      [](P& p) -> double& { return p.smoothing.orientation.beta; },
+      [](P& p) -> double& { return p.smoothing.orientation.derivative_cutoff_hz; }));
+
+  append({
+      {{"locomotion", "direction"},
+       choice<Direction>([](P& p) -> Direction& { return p.locomotion.direction; }, direction_name,
+                         direction_from_name, "\"viewpoint\", \"world\"")},
+      {{"locomotion", "rotation_frame"},
+       choice<RotationFrame>([](P& p) -> RotationFrame& { return p.locomotion.rotation_frame; }, rotation_frame_name,
+                             rotation_frame_from_name, "\"tracking\", \"reference\"")},
+      {{"locomotion", "rotation_axes"},
+       choice<RotationAxes>([](P& p) -> RotationAxes& { return p.locomotion.rotation_axes; }, rotation_axes_name,
+                            rotation_axes_from_name, "\"full\", \"yaw\", \"yaw_pitch\"")},
+      {{"locomotion", "fist_mode"},
+       choice<FistMode>([](P& p) -> FistMode& { return p.locomotion.fist_mode; }, fist_mode_name, fist_mode_from_name,
+                        "\"translate\", \"translate_yaw\"")},
+      {{"locomotion", "translation_gain"},
+       Number{[](P& p) -> double& { return p.locomotion.translation_gain; }, 0.0, 100.0, true}},
+      {{"locomotion", "rotation_gain"},
+       Number{[](P& p) -> double& { return p.locomotion.rotation_gain; }, 0.0, 100.0, true}},
+
+      {{"locomotion", "speed_gain", "enabled"}, Boolean{[](P& p) -> bool& { return p.locomotion.speed_gain.enabled; }}},
+      {{"locomotion", "speed_gain", "slow_speed_mps"},
+       Number{[](P& p) -> double& { return p.locomotion.speed_gain.slow_speed_mps; }, 0.0, 100.0}},
+      {{"locomotion", "speed_gain", "fast_speed_mps"},
+       Number{[](P& p) -> double& { return p.locomotion.speed_gain.fast_speed_mps; }, 0.0, 100.0, true}},
+      {{"locomotion", "speed_gain", "slow_factor"},
+       Number{[](P& p) -> double& { return p.locomotion.speed_gain.slow_factor; }, 0.0, 100.0, true}},
+      {{"locomotion", "speed_gain", "fast_factor"},
+       Number{[](P& p) -> double& { return p.locomotion.speed_gain.fast_factor; }, 0.0, 100.0, true}},
+      {{"locomotion", "speed_gain", "slow_angular_speed_dps"},
+       Number{[](P& p) -> double& { return p.locomotion.speed_gain.slow_angular_speed_dps; }, 0.0, kMaxDps}},
+      {{"locomotion", "speed_gain", "fast_angular_speed_dps"},
+       Number{[](P& p) -> double& { return p.locomotion.speed_gain.fast_angular_speed_dps; }, 0.0, kMaxDps, true}},
+      {{"locomotion", "speed_gain", "slow_angular_factor"},
+       Number{[](P& p) -> double& { return p.locomotion.speed_gain.slow_angular_factor; }, 0.0, 100.0, true}},
+      {{"locomotion", "speed_gain", "fast_angular_factor"},
+       Number{[](P& p) -> double& { return p.locomotion.speed_gain.fast_angular_factor; }, 0.0, 100.0, true}},
+
+      {{"locomotion", "pivot_about_head"}, Boolean{[](P& p) -> bool& { return p.locomotion.pivot_about_head; }}},
+      {{"locomotion", "level_horizon"}, Boolean{[](P& p) -> bool& { return p.locomotion.level_horizon; }}},
+
+      {{"locomotion", "collision", "enabled"}, Boolean{[](P& p) -> bool& { return p.collision.enabled; }}},
+      {{"locomotion", "collision", "radius_m"},
+       Number{[](P& p) -> double& { return p.collision.radius_m; }, 0.0, 10.0, true}},
+      {{"locomotion", "collision", "margin_m"},
+       Number{[](P& p) -> double& { return p.collision.margin_m; }, 0.0, 1000.0}},
+
+      {{"locomotion", "rotation_pivot"},
+       choice<RotationPivot>([](P& p) -> RotationPivot& { return p.orbit.pivot; }, rotation_pivot_name,
+                             rotation_pivot_from_name, "\"head\", \"pointed\"")},
+      {{"locomotion", "orbit", "cone_half_angle_deg"},
+       Number{[](P& p) -> double& { return p.orbit.cone_half_angle_deg; }, 0.0, 45.0, true}},
+      {{"locomotion", "orbit", "max_range_m"},
+       Number{[](P& p) -> double& { return p.orbit.max_range_m; }, 0.0, 1000.0, true}},
+
+      {{"locomotion", "home", "enabled"}, Boolean{[](P& p) -> bool& { return p.home.enabled; }}},
+      {{"locomotion", "home", "max_fist_ms"},
+       Number{[](P& p) -> double& { return p.home.max_fist_ms; }, 0.0, 10'000.0, true}},
+      {{"locomotion", "home", "window_ms"},
+       Number{[](P& p) -> double& { return p.home.window_ms; }, 0.0, 10'000.0, true}},
+      {{"locomotion", "home", "max_wrist_travel_m"},
+       Number{[](P& p) -> double& { return p.home.max_wrist_travel_m; }, 0.0, 1.0, true}},
+      {{"locomotion", "home", "glide_ms"},
+       Number{[](P& p) -> double& { return p.home.glide_ms; }, 0.0, 60'000.0, true}},
+      {{"locomotion", "home", "min_median_fist_probability"},
+       Number{[](P& p) -> double& { return p.home.min_median_fist_probability; }, 0.0, 1.0, true}},
+      {{"locomotion", "home", "view"}, OptionalPose{[](P& p) -> std::optional<Pose>& { return p.home.view; }}},
+
+      {{"comfort", "enabled"}, Boolean{[](P& p) -> bool& { return p.comfort.enabled; }}},
+      {{"comfort", "max_linear_speed_mps"},
+       Number{[](P& p) -> double& { return p.comfort.max_linear_speed_mps; }, 0.0, 100.0, true}},
+      {{"comfort", "max_linear_acceleration_mps2"},
+       Number{[](P& p) -> double& { return p.comfort.max_linear_acceleration_mps2; }, 0.0, 1000.0, true}},
+      {{"comfort", "max_angular_speed_dps"},
+       Number{[](P& p) -> double& { return p.comfort.max_angular_speed_dps; }, 0.0, kMaxDps, true}},
+      {{"comfort", "decelerate_on_stop"}, Boolean{[](P& p) -> bool& { return p.comfort.decelerate_on_stop; }}},
+      {{"comfort", "vignette", "enabled"}, Boolean{[](P& p) -> bool& { return p.comfort.vignette.enabled; }}},
+      {{"comfort", "vignette", "start_linear_speed_mps"},
+       Number{[](P& p) -> double& { return p.comfort.vignette.start_linear_speed_mps; }, 0.0, 100.0}},
+      {{"comfort", "vignette", "full_linear_speed_mps"},
+       Number{[](P& p) -> double& { return p.comfort.vignette.full_linear_speed_mps; }, 0.0, 100.0, true}},
+      {{"comfort", "vignette", "start_angular_speed_dps"},
+       Number{[](P& p) -> double& { return p.comfort.vignette.start_angular_speed_dps; }, 0.0, kMaxDps}},
+      {{"comfort", "vignette", "full_angular_speed_dps"},
+       Number{[](P& p) -> double& { return p.comfort.vignette.full_angular_speed_dps; }, 0.0, kMaxDps, true}},
+  });
+  return keys;
+}
+
+}  // namespace
+
+const std::vector<Key>& all() {
+  static const std::vector<Key> keys = make_keys();
+  return keys;
+}
+
+const std::vector<Ordering>& orderings() {
+  static const std::vector<Ordering> pairs{
+      {{"gesture_filter", "exit_probability"}, "<=", {"gesture_filter", "enter_probability"}},
+      {{"locomotion", "speed_gain", "fast_speed_mps"}, ">", {"locomotion", "speed_gain", "slow_speed_mps"}},
+      {{"locomotion", "speed_gain", "fast_angular_speed_dps"}, ">", {"locomotion", "speed_gain", "slow_angular_speed_dps"}},
+      {{"comfort", "vignette", "full_linear_speed_mps"}, ">", {"comfort", "vignette", "start_linear_speed_mps"}},
+      {{"comfort", "vignette", "full_angular_speed_dps"}, ">", {"comfort", "vignette", "start_angular_speed_dps"}},
+  };
+  return pairs;
+}
+
+const Key* find(const std::vector<std::string>& path) {
+  const std::vector<Key>& keys = all();
+  const auto it = std::find_if(keys.begin(), keys.end(), [&path](const Key& key) { return key.path == path; });
+  return it == keys.end() ? nullptr : &*it;
+}
+
+}  // namespace handloco::config_keys

@@ -32,12 +32,6 @@ std::optional<Pose> sanitised(const Pose& pose) {
   return out;
 }
 
-Pose checked_view(const Pose& view) {
-  auto v = sanitised(view);
-  if (!v) throw std::invalid_argument("locomotion: view pose is non-finite or has a degenerate orientation");
-  return *v;
-}
-
 // The one of `values` whose `name_of` is `name`: the inverse of a *_name function.
 template <typename Enum>
 std::optional<Enum> enum_from_name(std::string_view name, std::initializer_list<Enum> values,
@@ -59,6 +53,12 @@ Eigen::Quaterniond yaw_twist(const Eigen::Quaterniond& delta) {
 }
 
 }  // namespace
+
+Pose checked_view(const Pose& view) {
+  auto v = sanitised(view);
+  if (!v) throw std::invalid_argument("locomotion: view pose is non-finite or has a degenerate orientation");
+  return *v;
+}
 
 std::string_view mode_name(Mode mode) {
   switch (mode) {

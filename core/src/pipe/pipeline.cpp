@@ -126,8 +126,7 @@ void Pipeline::set_map(std::shared_ptr<const PointIndex> map) {
 }
 
 void Pipeline::set_home(const Pose& view) {
-  // The controller's own check and normalisation, so a home is as usable as a start view.
-  home_view_ = LocomotionController(params_.locomotion, view).view();
+  home_view_ = checked_view(view);  // as usable as a start view
 }
 
 void Pipeline::pick_orbit_target(const HandFrame* frame, Mode requested, bool gated) {

@@ -165,6 +165,11 @@ struct LocomotionInput {
   const Eigen::Vector3d* pivot = nullptr;
 };
 
+// `view` with its orientation normalised; std::invalid_argument if it is
+// non-finite or its orientation degenerate. Every start, home or reset view
+// passes through it.
+Pose checked_view(const Pose& view);
+
 class LocomotionController {
  public:
   // Starts in Fixed at initial_view. Throws std::invalid_argument if the view

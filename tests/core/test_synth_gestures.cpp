@@ -99,9 +99,12 @@ TEST(Families, NamesParseAndClassesExpand) {
   const auto unknown = parse_families("unknown");
   const auto motion = std::count_if(kFamilies.begin(), kFamilies.end(),
                                     [](const FamilyInfo& info) { return info.target != GestureClass::Unknown; });
-  EXPECT_EQ(motion, 6);  // fist, fist-loose, fist-thumb-under, pointing, pointing-d, pointing-loose
-  EXPECT_EQ(unknown.size(), kFamilies.size() - static_cast<std::size_t>(motion));
+  EXPECT_EQ(motion, 7);  // fist, fist-loose, fist-thumb-under, pointing, pointing-d, pointing-loose, pointing-uneven
+  // curl-sweep, the one family labelled by the rule alone, is in no class's group.
+  EXPECT_EQ(unknown.size(), kFamilies.size() - static_cast<std::size_t>(motion) - 1);
   for (Family f : unknown) EXPECT_EQ(family_info(f).target, GestureClass::Unknown);
+  EXPECT_EQ(std::count(unknown.begin(), unknown.end(), Family::CurlSweep), 0);
+  EXPECT_EQ(parse_families("curl-sweep"), std::vector<Family>{Family::CurlSweep});
   const auto hard = parse_families("hard-negatives,horns");
   for (Family f : hard) EXPECT_TRUE(family_info(f).hard_negative);
   EXPECT_THROW(parse_families("fist,nonsense"), std::invalid_argument);
@@ -139,10 +142,17 @@ TEST(Families, SamplesGetTheirFamilysClassOrExcludedAndMostlyTheClass) {
     for (int i = 0; i < n; ++i) {
       const HandPose p = sample_pose(info.family, rng);
       const std::string_view label = family_label(info.family, p);
-      ASSERT_TRUE(label == class_label(info.target) || label == kExcludedLabel) << info.name;
+      if (info.labelled_by_rule) {
+        const auto c = classify(p);
+        ASSERT_EQ(label, c ? class_label(*c) : kExcludedLabel) << info.name;
+      } else {
+        ASSERT_TRUE(label == class_label(info.target) || label == kExcludedLabel) << info.name;
+      }
       if (label != kExcludedLabel) {
         ++labelled;
-        EXPECT_EQ(classify(p), info.target);
+        if (!info.labelled_by_rule) {
+          EXPECT_EQ(classify(p), info.target);
+        }
       }
     }
     // Families aim at their class; a few stray into the boundary bands
@@ -151,7 +161,9 @@ TEST(Families, SamplesGetTheirFamilysClassOrExcludedAndMostlyTheClass) {
     std::printf("%-18s %-8s labelled %4d of %d\n", std::string(info.name).c_str(),
                 std::string(class_label(info.target)).c_str(), labelled, n);
     // half-curl sits on the pointing boundary by design (docs/synthesizer.md, measured 330).
-    const int least = info.family == Family::HalfCurl ? 250 : (info.family == Family::RandomCurl ? 900 : 850);
+    // curl-sweep sweeps across every band between the classes (measured 613).
+    int least = info.family == Family::HalfCurl ? 250 : (info.family == Family::RandomCurl ? 900 : 850);
+    if (info.family == Family::CurlSweep) least = 550;
     EXPECT_GE(labelled, least) << info.name;
   }
 }
@@ -191,6 +203,50 @@ struct Shape {
   float near_mm = 70.0f;  // folded, not curled (pointing's others down to resting on the thumb): further out
 };
 
+// Issue 30: the points Monado's hand model makes, which the other pointing families miss.
+TEST(Families, PointingUnevenFoldsTheOtherFingersUnevenlyAndDownToTheRulesBand) {
+  Rng rng(31);
+  int points = 0, barely = 0, uneven = 0, bent_index = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const HandPose p = sample_pose(Family::PointingUneven, rng);
+    if (family_label(Family::PointingUneven, p) != "pointing") continue;
+    ++points;
+    float least_pip = 180.0f, least_mcp = 180.0f, most_mcp = -180.0f;
+    for (Finger f : {Finger::Middle, Finger::Ring, Finger::Little}) {
+      least_pip = std::min(least_pip, p.finger(f).pip_flexion);
+      least_mcp = std::min(least_mcp, p.finger(f).mcp_flexion);
+      most_mcp = std::max(most_mcp, p.finger(f).mcp_flexion);
+    }
+    barely += least_pip < 50.0f;           // a finger under the pointing family's tightest fold
+    uneven += most_mcp - least_mcp > 30.0f;  // the three not alike
+    bent_index += p.finger(Finger::Index).mcp_flexion > 15.0f;
+  }
+  std::printf("pointing-uneven: %d points of 2000; a finger barely folded %d, uneven %d, index bent > 15 deg %d\n",
+              points, barely, uneven, bent_index);
+  EXPECT_GE(points, 1400);
+  EXPECT_GE(barely, points / 4);
+  EXPECT_GE(uneven, points / 4);
+  EXPECT_GE(bent_index, points / 10);
+}
+
+TEST(Families, CurlSweepIsLabelledByTheRuleAndCrossesEveryClass) {
+  Rng rng(37);
+  std::map<std::string_view, int> labels;
+  for (int i = 0; i < 3000; ++i) {
+    const HandPose p = sample_pose(Family::CurlSweep, rng);
+    const std::string_view label = family_label(Family::CurlSweep, p);
+    const auto c = classify(p);
+    EXPECT_EQ(label, c ? class_label(*c) : kExcludedLabel);
+    ++labels[label];
+  }
+  std::printf("curl-sweep, 3000 draws: fist %d, pointing %d, unknown %d, excluded %d\n", labels["fist"],
+              labels["pointing"], labels["unknown"], labels["excluded"]);
+  EXPECT_GE(labels["fist"], 15);
+  EXPECT_GE(labels["pointing"], 150);
+  EXPECT_GE(labels["unknown"], 1000);
+  EXPECT_GE(labels["excluded"], 300);  // the bands: the sweep crosses them
+}
+
 TEST(Families, FingertipsAreWhereTheGestureSaysTheyAre) {
   using F = Finger;
   const std::vector<Shape> shapes = {
@@ -199,6 +255,8 @@ TEST(Families, FingertipsAreWhereTheGestureSaysTheyAre) {
       // D: the others rest on the thumb, half folded: between curled (70) and extended (75 and more).
       {Family::PointingD, {F::Index}, {F::Middle, F::Ring, F::Little}, 95.0f},
       {Family::PointingLoose, {F::Index}, {F::Middle, F::Ring, F::Little}, 80.0f},
+      // Down to barely folded (the bottom of the rule's band): further out than D.
+      {Family::PointingUneven, {F::Index}, {F::Middle, F::Ring, F::Little}, 105.0f},
       {Family::FistLoose, {}, {F::Index, F::Middle, F::Ring, F::Little}},
       {Family::FistThumbUnder, {}, {F::Index, F::Middle, F::Ring, F::Little}},
       {Family::U, {F::Index, F::Middle}, {F::Ring, F::Little}},

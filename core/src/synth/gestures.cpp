@@ -133,6 +133,17 @@ FingerAngles knuckle_bent(Finger f, Rng& rng) {
 FingerAngles hanging(Finger f, Rng& rng) {
   return held(f, 62.0f, 35.0f, 22.0f, QuestPose::Flat, 1.0f, {-15.0f, 15.0f, -15.0f, 20.0f}, rng);
 }
+// Barely folded: bent more at the knuckle than at the middle joint, down to the
+// bottom of the rule's "folded" band (MCP + PIP 80, PIP 40): how a hand whose
+// fingers are driven by one curl each (Monado's) folds them half way.
+FingerAngles half_folded(Finger f, Rng& rng) {
+  return held(f, 50.0f, 46.0f, 24.0f, QuestPose::Fist, 0.5f, {-15.0f, 20.0f, -8.0f, 14.0f, 4.0f, 8.0f}, rng);
+}
+// Folded as far as the knuckle goes (its limit, 95), the middle joint well bent
+// and the end joint less than the real hand's 2/3 of it: a hand model's full curl.
+FingerAngles folded_deep(Finger f, Rng& rng) {
+  return held(f, 87.0f, 84.0f, 42.0f, QuestPose::Fist, 1.0f, {-10.0f, 8.0f, -12.0f, 14.0f, 4.0f, 8.0f}, rng);
+}
 // A pointing hand's index, around the real point's.
 FingerAngles pointing_index(Rng& rng) {
   return around(quest_pose_angles(QuestPose::Point).finger(Finger::Index), {-15, 15, -10, 14}, rng);
@@ -485,6 +496,70 @@ HandPose draw(Family family, Rng& rng) {
       p.thumb = rng.chance(0.5) ? thumb_flat(rng) : thumb_spread(rng);
       break;
     }
+    case Family::PointingUneven: {
+      // The pointing and pointing-loose families fold the three fingers alike and
+      // well; people leave them unevenly and loosely folded, and a hand model driven
+      // by one curl a finger (Monado's) folds each anywhere from barely to past the
+      // real fist's knuckles. Each finger on its own draw of five folds; three hands
+      // in ten fold all three the same way.
+      const HandPose& real_point = quest_pose_angles(QuestPose::Point);
+      // The index anywhere the rule calls extended: from dead straight (a hand
+      // model's zero) to just short of 30 degrees at the knuckle and the middle joint.
+      p.finger(Finger::Index) = around(real_point.finger(Finger::Index), {-15, 33, -14, 19}, rng);
+      const std::array<double, 5> fold_w = {0.2, 0.15, 0.15, 0.3, 0.2};
+      const std::optional<std::size_t> shared_fold =
+          rng.chance(0.3) ? std::optional<std::size_t>(rng.weighted(fold_w)) : std::nullopt;
+      for (Finger f : {Finger::Middle, Finger::Ring, Finger::Little}) {
+        switch (shared_fold.value_or(rng.weighted(fold_w))) {
+          case 0: p.finger(f) = curled_like(real_point.finger(f), Curl::Tight, rng); break;
+          case 1: p.finger(f) = curled_like(real_point.finger(f), Curl::Looser, rng); break;
+          case 2: p.finger(f) = loosely_curled(f, rng); break;
+          case 3: p.finger(f) = half_folded(f, rng); break;
+          default: p.finger(f) = folded_deep(f, rng); break;
+        }
+      }
+      // Any thumb the rule lets a point have (not an L): the rule drops the rest.
+      const std::array<double, 4> thumb_w = {0.3, 0.25, 0.2, 0.25};
+      switch (rng.weighted(thumb_w)) {
+        case 0: p.thumb = thumb_out(rng); break;
+        case 1: p.thumb = thumb_over_fingers(rng); break;
+        case 2: p.thumb = thumb_on_middle(rng); break;
+        default: p.thumb = thumb_random(rng); break;
+      }
+      break;
+    }
+    case Family::CurlSweep: {
+      // One curl c in [0, 1] a finger bends its three joints together, toward a
+      // full curl whose angles this hand draws (a hand model's own proportions:
+      // Monado's bends the knuckle furthest, people the middle joint). A third of
+      // the hands are drawn point-like (the index barely curled, the others past
+      // a third), a third fist-like (every finger past half), a third anywhere,
+      // so that both motions' boundaries are crossed as often as unknown's.
+      const float full_mcp = rng.uniformf(60.0f, 100.0f), full_pip = rng.uniformf(60.0f, 110.0f);
+      const float full_dip = rng.uniformf(20.0f, 85.0f);
+      const std::size_t shape = rng.index(3);
+      for (Finger f : kLongFingers) {
+        float c = rng.uniformf(0.0f, 1.0f);
+        if (shape == 0) c = f == Finger::Index ? rng.uniformf(0.0f, 0.4f) : rng.uniformf(0.35f, 1.0f);
+        if (shape == 1) c = rng.uniformf(0.5f, 1.0f);
+        FingerAngles& a = p.finger(f);
+        a.mcp_flexion = c * full_mcp + rng.uniformf(-4.0f, 4.0f);
+        a.mcp_abduction = (1.0f - c) * rng.uniformf(-8.0f, 8.0f);
+        a.pip_flexion = c * full_pip + rng.uniformf(-4.0f, 4.0f);
+        a.dip_flexion = c * full_dip + rng.uniformf(-4.0f, 4.0f);
+      }
+      const std::array<double, 7> thumb_w = {0.3, 0.1, 0.1, 0.15, 0.15, 0.1, 0.1};
+      switch (rng.weighted(thumb_w)) {
+        case 0: p.thumb = thumb_random(rng); break;
+        case 1: p.thumb = thumb_over(rng); break;
+        case 2: p.thumb = thumb_beside(rng); break;
+        case 3: p.thumb = thumb_out(rng); break;
+        case 4: p.thumb = thumb_over_fingers(rng); break;
+        case 5: p.thumb = thumb_up(rng); break;
+        default: p.thumb = thumb_spread(rng); break;
+      }
+      break;
+    }
     case Family::KnucklesBent: {
       const float knuckle = rng.uniformf(55.0f, 95.0f);
       for (Finger f : kLongFingers) {
@@ -521,7 +596,8 @@ HandPose canonical_pose(Family family) {
 
 std::string_view family_label(Family family, const HandPose& pose) {
   const auto c = classify(pose);
-  return c && *c == family_info(family).target ? class_label(*c) : kExcludedLabel;
+  const FamilyInfo& info = family_info(family);
+  return c && (info.labelled_by_rule || *c == info.target) ? class_label(*c) : kExcludedLabel;
 }
 
 FamilyMix FamilyMix::balanced(std::span<const Family> families) {
@@ -562,7 +638,10 @@ std::vector<Family> parse_families(std::string_view comma_list) {
     if (name.empty()) continue;
     if (name == "unknown" || name == "hard-negatives") {
       for (const FamilyInfo& info : kFamilies) {
-        if (info.target == GestureClass::Unknown && (name == "unknown" || info.hard_negative)) add(info.family);
+        // A family the rule labels whatever it draws is no unknown family: by name only.
+        if (info.target == GestureClass::Unknown && !info.labelled_by_rule && (name == "unknown" || info.hard_negative)) {
+          add(info.family);
+        }
       }
     } else if (const auto f = family_from_name(name)) {
       add(*f);

@@ -69,6 +69,9 @@ enum class Family : std::uint8_t {
   Scissors,
   FingerDown,
   KnucklesBent,
+  // Issue 30: Monado's hand model points with its other fingers only half folded.
+  PointingUneven,
+  CurlSweep,
 };
 
 struct FamilyInfo {
@@ -82,9 +85,13 @@ struct FamilyInfo {
   // Trained on, they cost real fists (A, M, S) more than they saved
   // (assets/models/README.md); they are drawn when named, or as hard negatives.
   bool in_default_mix = true;
+  // The frame's label is whatever the rule says (fist, pointing or unknown), not
+  // only `target` (the class the mixes and sequences file the family under): a
+  // family that sweeps the articulations to teach the rule's boundaries everywhere.
+  bool labelled_by_rule = false;
 };
 
-inline constexpr std::array<FamilyInfo, 41> kFamilies = {{
+inline constexpr std::array<FamilyInfo, 43> kFamilies = {{
     {Family::Fist, "fist", GestureClass::Fist, false, "all fingers curled; thumb over, beside or tucked in"},
     {Family::Pointing, "pointing", GestureClass::Pointing, false,
      "index extended (straight to slightly bent), others curled; thumb out or tucked"},
@@ -139,6 +146,14 @@ inline constexpr std::array<FamilyInfo, 41> kFamilies = {{
     // (scripts/lib/training-sets.sh, assets/models/README.md).
     {Family::KnucklesBent, "knuckles-bent", GestureClass::Unknown, false,
      "the fingers bent at the knuckles, the rest of them straight or nearly (a table-top hand, ASL's bent B)", false},
+    // Drawn only by name, so every set drawn before it stays as it was; both models'
+    // training asks for it (scripts/lib/training-sets.sh, assets/models/README.md).
+    {Family::PointingUneven, "pointing-uneven", GestureClass::Pointing, false,
+     "index extended, each other finger folded on its own, tight to barely folded (bent more at the knuckle)", false},
+    // Drawn only by name; its frames carry the rule's label, whichever class it is.
+    {Family::CurlSweep, "curl-sweep", GestureClass::Unknown, false,
+     "a hand driven by one curl a finger (as a hand model or a simulator bends it), any thumb; labelled by the rule",
+     false, true},
 }};
 
 const FamilyInfo& family_info(Family f);
@@ -169,7 +184,8 @@ struct FamilyMix {
 };
 
 // Parses a --families list: family names and the class names "fist",
-// "pointing", "unknown" (every unknown family) and "hard-negatives". Throws
+// "pointing", "unknown" (every unknown family; not curl-sweep, whose frames
+// may be any class) and "hard-negatives". Throws
 // std::invalid_argument naming an unknown entry.
 std::vector<Family> parse_families(std::string_view comma_list);
 

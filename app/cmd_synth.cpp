@@ -34,6 +34,7 @@ struct SynthFlags {
   bool no_noise = false;
   double depth_noise_m = 0.0;
   double depth_compression = 0.0;
+  std::optional<double> proportion_sd;
   bool derive_orientations = false;
   std::filesystem::path events;
 };
@@ -100,6 +101,14 @@ int run(const SynthFlags& f) {
   if (f.depth_noise_m > 0.0) settings.emplace_back("depth_noise_m", text(f.depth_noise_m));
   if (f.depth_compression > 0.0) settings.emplace_back("depth_compression", text(f.depth_compression));
   if (f.derive_orientations) settings.emplace_back("orientations", "derived from 21 joint positions");
+  // Proportions as wide as another hand model's (Monado's phalanges are up to a quarter
+  // shorter than the reference hand's): each bone's factor truncated at 2.5 SD.
+  synth::SizeVariation size;
+  if (f.proportion_sd) {
+    size.proportion_sd = static_cast<float>(*f.proportion_sd);
+    size.proportion_limit = static_cast<float>(2.5 * *f.proportion_sd);
+    settings.emplace_back("proportion_sd", text(*f.proportion_sd));
+  }
   // What a position-only source and the converter make of each hand, after the tracker's noise.
   const auto as_delivered = [&f](const synth::RowSink& sink) -> synth::RowSink {
     if (!f.derive_orientations) return sink;
@@ -120,6 +129,7 @@ int run(const SynthFlags& f) {
     o.hands = hands;
     o.mix = mix;
     o.noise = noise;
+    o.size = size;
     o.noise.dropouts_per_second = 0.0;
     settings.emplace_back("mode", "frames");
     settings.emplace_back("families", f.families.empty() ? "all" : f.families);
@@ -139,6 +149,7 @@ int run(const SynthFlags& f) {
       o.main_hand = !f.main_hand.empty() ? *hand_from_name(f.main_hand) : (has_right ? Hand::Right : hands.front());
       o.mix = mix;
       o.noise = noise;
+      o.size = size;
       sequence = synth::random_sequence(o);
       settings.emplace_back("mode", "sequence");
       settings.emplace_back("main_hand", std::string(hand_name(o.main_hand)));
@@ -220,6 +231,11 @@ void add_synth_command(CLI::App& app, Action& action) {
                   "frame, every joint's offset from the wrist along Z is scaled by a factor drawn from [1 - F, 1]")
       ->check(CLI::Range(0.0, 0.9))
       ->option_text("F (default: 0, none)");
+  cmd->add_option("--proportions", flags->proportion_sd,
+                  "how far each bone (and the palm's width and length) may stray from the reference hand's "
+                  "proportions: times 1 + N(0, SD), truncated at 2.5 SD")
+      ->check(CLI::Range(0.0, 0.2))
+      ->option_text("SD (default: 0.04, truncated at 0.1)");
   cmd->add_flag("--derive-orientations", flags->derive_orientations,
                 "write each hand as a position-only source (MediaPipe) and `import --derive-orientations` give it: "
                 "the 21 joints such a source has keep their positions, the palm, the finger metacarpals and every "
@@ -235,6 +251,9 @@ void add_synth_command(CLI::App& app, Action& action) {
       throw CLI::RequiredError("one of --frames N, --sequence SECONDS or --demo");
     }
     if (flags->frames && !flags->events.empty()) throw CLI::ValidationError("--events", "needs --sequence or --demo");
+    if (flags->demo && flags->proportion_sd) {
+      throw CLI::ValidationError("--proportions", "the demo's hand is the reference hand (no --demo with it)");
+    }
     action = [flags] { return run(*flags); };
   });
 }

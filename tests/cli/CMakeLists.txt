@@ -306,6 +306,13 @@ set_tests_properties(cli.synth_derive_orientations PROPERTIES FIXTURES_SETUP cli
 cli_case(eval_reads_derived_synth EXIT 0 STDOUT "feature set paper168\\) on [0-9]+ frames .*0 unlabelled, 0 unusable"
   ARGS eval --model ${PROJECT_SOURCE_DIR}/assets/models/gesture-pose.json --data ${synth_derived}/synth-derived.csv)
 set_tests_properties(cli.eval_reads_derived_synth PROPERTIES FIXTURES_REQUIRED cli_synth_derived)
+# --proportions: wider bone proportions (the position model's uneven points); not for the demo's reference hand.
+cli_case(synth_proportions EXIT 0 STDOUT "synth: 20 rows" FILES <out>/synth-proportions.csv
+  ARGS synth --frames 10 --proportions 0.1 --families pointing-uneven --out <out>/synth-proportions.csv)
+cli_case(synth_proportions_out_of_range EXIT 2 STDERR "--proportions"
+  ARGS synth --frames 10 --proportions 0.5 --out <out>/synth-proportions-bad.csv)
+cli_case(synth_proportions_not_for_the_demo EXIT 2 STDERR "--proportions.*reference hand"
+  ARGS synth --demo --proportions 0.1 --out <out>/synth-proportions-demo.csv)
 cli_case(synth_two_kinds EXIT 2 STDERR "excludes" ARGS synth --frames 10 --demo --out <out>/synth-two.csv)
 cli_case(synth_unknown_family EXIT 2 STDERR "juggling" ARGS synth --frames 10 --families juggling --out <out>/synth-f.csv)
 cli_case(synth_bad_rate EXIT 2 STDERR "--rate" ARGS synth --frames 10 --rate -5 --out <out>/synth-r.csv)

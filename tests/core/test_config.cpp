@@ -219,7 +219,7 @@ TEST(Config, EveryPrintedKeyIsReadAndChecked) {
   walk(defaults, {});
   // Every parameter and object printed today (the root counted): a key lost
   // from the printed file shows here; a new one updates these and docs/comfort.md.
-  EXPECT_EQ(leaves, 64u);
+  EXPECT_EQ(leaves, 66u);
   EXPECT_EQ(objects, 15u);
 }
 

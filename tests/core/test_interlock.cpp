@@ -31,6 +31,16 @@ HandFrame hand_of(const synth::HandPose& pose, Hand hand = Hand::Right) {
   return synth::place_hand(synth::pose_right_hand(synth::reference_skeleton(), pose), somewhere, hand, 0);
 }
 
+// The folded conditions, off in the shipped defaults, as the retrained candidate models need
+// them (assets/models/README.md, "Retraining for Monado's hands").
+InterlockParams folded_params() {
+  InterlockParams p;
+  p.pointing_others_min_flexion_deg = 85.0;
+  p.pointing_others_min_knuckle_deg = 10.0;
+  p.pointing_others_min_middle_joint_deg = 25.0;
+  return p;
+}
+
 TEST(Interlock, AStraightFingerHasNoFlexionAndAFoldedOneAddsItsAngles) {
   HandFrame frame;
   frame.active = true;
@@ -60,10 +70,25 @@ TEST(Interlock, AStraightFingerHasNoFlexionAndAFoldedOneAddsItsAngles) {
   for (std::size_t f = 1; f < 4; ++f) {
     EXPECT_NEAR(flexion->whole[f], knuckle + 180.0f, 1e-3f);
     EXPECT_NEAR(flexion->middle_joint[f], 90.0f, 1e-3f);  // the first of the two right angles
+    // The knuckle's flexion is measured across the knuckles' line: the sideways 14 degrees is none.
+    EXPECT_NEAR(flexion->knuckle[f], 0.0f, 1e-3f);
   }
   const InterlockVerdict v = interlock_verdict(*flexion, InterlockParams{});
   EXPECT_FALSE(v.fist);  // the index is straight
-  EXPECT_TRUE(v.pointing);
+  EXPECT_TRUE(v.pointing);  // the shipped defaults ask for the whole flexion alone
+  // Curled at the middle and end joints with the knuckles straight: claws, not folded fingers.
+  EXPECT_FALSE(interlock_verdict(*flexion, folded_params()).pointing);
+  // Bent 30 degrees at the knuckle as well (toward the palm, -y): a point.
+  for (Joint base : {Joint::MiddleProximal, Joint::RingProximal, Joint::LittleProximal}) {
+    const auto j = [&](int k) { return static_cast<Joint>(index_of(base) + static_cast<std::size_t>(k)); };
+    const Eigen::Vector3f knuckle_at = frame[j(0)].position;
+    const Eigen::AngleAxisf fold(static_cast<float>(-30.0 * 3.141592653589793 / 180.0), Eigen::Vector3f::UnitX());
+    for (int k = 1; k < 4; ++k) frame[j(k)].position = knuckle_at + fold * (frame[j(k)].position - knuckle_at);
+  }
+  const auto folded = long_finger_flexion(frame);
+  ASSERT_TRUE(folded);
+  for (std::size_t f = 1; f < 4; ++f) EXPECT_NEAR(folded->knuckle[f], 30.0f, 1e-3f);
+  EXPECT_TRUE(interlock_verdict(*folded, folded_params()).pointing);
 
   frame[Joint::LittleDistal].flags = 0;
   EXPECT_FALSE(long_finger_flexion(frame));
@@ -76,40 +101,53 @@ TEST(Interlock, AStraightFingerHasNoFlexionAndAFoldedOneAddsItsAngles) {
 }
 
 // The thresholds come from the synthesizer: every fist and pointing hand it
-// labels passes, from all six motion families (docs/interlock.md), the other families' motion is vetoed
+// labels passes, from all seven motion families (docs/interlock.md), the other families' motion is vetoed
 // where their fingers say so, and either hand is checked the same way.
 TEST(Interlock, EverySyntheticFistAndPointingHandPassesAndOpenFingersAreVetoed) {
-  const InterlockParams params;
-  synth::Rng rng(5);
-  int fists = 0, pointing = 0;
-  constexpr std::array<Family, 6> kMotions = {Family::Fist,     Family::FistLoose,    Family::FistThumbUnder,
-                                              Family::Pointing, Family::PointingD,    Family::PointingLoose};
-  for (int i = 0; i < 6000; ++i) {
-    const Family family = kMotions[static_cast<std::size_t>(i) % kMotions.size()];
-    const synth::HandPose pose = synth::sample_pose(family, rng);
-    if (synth::family_label(family, pose) == synth::kExcludedLabel) continue;
-    const Hand hand = i % 12 < 6 ? Hand::Right : Hand::Left;
-    const InterlockVerdict v = interlock_verdict(hand_of(pose, hand), params);
-    if (synth::family_info(family).target == synth::GestureClass::Fist) {
-      ++fists;
-      EXPECT_TRUE(v.fist) << "fist draw " << i;
-      EXPECT_FALSE(v.pointing) << "fist draw " << i;
-    } else {
-      ++pointing;
-      EXPECT_TRUE(v.pointing) << "pointing draw " << i;
-      EXPECT_FALSE(v.fist) << "pointing draw " << i;
+  // The shipped defaults pass the six motion families of the default mix; pointing-uneven's
+  // barely folded fingers (whole flexion 88 degrees and up) need the candidate's 85.
+  for (const bool candidate : {false, true}) {
+    SCOPED_TRACE(candidate ? "folded conditions" : "shipped defaults");
+    const InterlockParams params = candidate ? folded_params() : InterlockParams{};
+    synth::Rng rng(5);
+    int fists = 0, pointing = 0;
+    constexpr std::array<Family, 7> kMotions = {Family::Fist,          Family::FistLoose, Family::FistThumbUnder,
+                                                Family::Pointing,      Family::PointingD, Family::PointingLoose,
+                                                Family::PointingUneven};
+    const std::size_t families = candidate ? kMotions.size() : kMotions.size() - 1;
+    for (int i = 0; i < 6000; ++i) {
+      const Family family = kMotions[static_cast<std::size_t>(i) % families];
+      const synth::HandPose pose = synth::sample_pose(family, rng);
+      if (synth::family_label(family, pose) == synth::kExcludedLabel) continue;
+      const Hand hand = i % 12 < 6 ? Hand::Right : Hand::Left;
+      const InterlockVerdict v = interlock_verdict(hand_of(pose, hand), params);
+      if (synth::family_info(family).target == synth::GestureClass::Fist) {
+        ++fists;
+        EXPECT_TRUE(v.fist) << "fist draw " << i;
+        EXPECT_FALSE(v.pointing) << "fist draw " << i;
+      } else {
+        ++pointing;
+        const auto flexion = long_finger_flexion(hand_of(pose, hand));
+        EXPECT_TRUE(v.pointing) << "pointing draw " << i << ", " << synth::family_info(family).name << ": whole "
+                                << flexion->whole[0] << " " << flexion->whole[1] << " " << flexion->whole[2] << " "
+                                << flexion->whole[3] << ", knuckles " << flexion->knuckle[1] << " "
+                                << flexion->knuckle[2] << " " << flexion->knuckle[3] << ", middle joints "
+                                << flexion->middle_joint[1] << " " << flexion->middle_joint[2] << " "
+                                << flexion->middle_joint[3];
+        EXPECT_FALSE(v.fist) << "pointing draw " << i;
+      }
     }
+    EXPECT_GT(fists, 2500);
+    EXPECT_GT(pointing, 2500);
+    // Neither motion for hands with more than the index straight.
+    for (Family family : {Family::Open, Family::Flat, Family::V, Family::Three, Family::Four, Family::IndexPlus}) {
+      const InterlockVerdict v = interlock_verdict(hand_of(synth::canonical_pose(family)), params);
+      EXPECT_FALSE(v.fist) << synth::family_info(family).name;
+      EXPECT_FALSE(v.pointing) << synth::family_info(family).name;
+    }
+    // A fist with the little finger out is no fist (the ASL letter I, or J).
+    EXPECT_FALSE(interlock_verdict(hand_of(synth::canonical_pose(Family::LittleOut)), params).fist);
   }
-  EXPECT_GT(fists, 2500);
-  EXPECT_GT(pointing, 2500);
-  // Neither motion for hands with more than the index straight.
-  for (Family family : {Family::Open, Family::Flat, Family::V, Family::Three, Family::Four, Family::IndexPlus}) {
-    const InterlockVerdict v = interlock_verdict(hand_of(synth::canonical_pose(family)), params);
-    EXPECT_FALSE(v.fist) << synth::family_info(family).name;
-    EXPECT_FALSE(v.pointing) << synth::family_info(family).name;
-  }
-  // A fist with the little finger out is no fist (the ASL letter I, or J).
-  EXPECT_FALSE(interlock_verdict(hand_of(synth::canonical_pose(Family::LittleOut)), params).fist);
 }
 
 // Fingers bent as far as a fist's but at the knuckles alone, the middle joints
@@ -139,6 +177,64 @@ TEST(Interlock, FingersBentAtTheKnucklesAloneAreNoFist) {
   EXPECT_TRUE(interlock_verdict(hand_of(knuckles), InterlockParams{}).fist);
 }
 
+// Pointing's other fingers must be folded as the label rule's "folded" asks: bent at the
+// knuckle and at the middle joint. A clawed finger (the knuckle straight) or one bent at the
+// knuckle alone beside a pointing index is no point: the two kinds of hand the retrained pose
+// model read as points in the synthesizer's sessions (docs/interlock.md, "Folded, not only
+// flexed"). The whole flexion alone lets both through.
+TEST(Interlock, APointsOtherFingersMustBeBentAtTheKnuckleAndAtTheMiddleJoint) {
+  const InterlockParams folded = folded_params();
+  const synth::HandPose point = synth::canonical_pose(Family::Pointing);
+  ASSERT_TRUE(interlock_verdict(hand_of(point), folded).pointing);
+  InterlockParams whole_only;  // the shipped defaults, at the candidate's whole flexion
+  whole_only.pointing_others_min_flexion_deg = folded.pointing_others_min_flexion_deg;
+  for (synth::Finger f : {synth::Finger::Middle, synth::Finger::Ring, synth::Finger::Little}) {
+    synth::HandPose claw = point;
+    claw.finger(f) = {2.0f, 0.0f, 85.0f, 57.0f};  // knuckle straight, middle and end joints bent
+    const auto clawed = long_finger_flexion(hand_of(claw));
+    ASSERT_TRUE(clawed);
+    const std::size_t k = static_cast<std::size_t>(f) - 1;  // FingerFlexion counts from the index
+    EXPECT_GE(clawed->whole[k], folded.pointing_others_min_flexion_deg);
+    EXPECT_LT(clawed->knuckle[k], folded.pointing_others_min_knuckle_deg);
+    EXPECT_FALSE(interlock_verdict(*clawed, folded).pointing) << "claw, finger " << k;
+
+    synth::HandPose knuckle_only = point;
+    knuckle_only.finger(f) = {95.0f, 0.0f, 12.0f, 8.0f};  // folded at the knuckle, the rest straight
+    const auto bent = long_finger_flexion(hand_of(knuckle_only));
+    ASSERT_TRUE(bent);
+    EXPECT_GE(bent->whole[k], folded.pointing_others_min_flexion_deg);
+    EXPECT_LT(bent->middle_joint[k], folded.pointing_others_min_middle_joint_deg);
+    EXPECT_FALSE(interlock_verdict(*bent, folded).pointing) << "knuckle only, finger " << k;
+    EXPECT_TRUE(interlock_verdict(*bent, whole_only).pointing) << "knuckle only, finger " << k;
+  }
+}
+
+// A 2-D source's hand (MediaPipe 2-D: z = 0) has every joint in one plane: its flexion toward
+// the camera is lost, so no knuckle or middle joint reads as bent. Pointing then asks for the
+// whole flexion alone, as before the folded conditions; a hand in 3-D is never read as planar.
+TEST(Interlock, AHandInOnePlaneIsAskedForTheWholeFlexionAlone) {
+  HandFrame hand = hand_of(synth::canonical_pose(Family::Pointing));
+  const auto solid = long_finger_flexion(hand);
+  ASSERT_TRUE(solid);
+  EXPECT_FALSE(solid->planar);
+  // Flattened onto the plane through the wrist and the index and little knuckles.
+  const Eigen::Vector3f wrist = hand[Joint::Wrist].position;
+  const Eigen::Vector3f normal = (hand[Joint::IndexProximal].position - wrist)
+                                     .cross(hand[Joint::LittleProximal].position - hand[Joint::IndexProximal].position)
+                                     .normalized();
+  for (JointPose& j : hand.joints) j.position -= normal * normal.dot(j.position - wrist);
+  const auto flat = long_finger_flexion(hand);
+  ASSERT_TRUE(flat);
+  EXPECT_TRUE(flat->planar);
+  InterlockParams whole_only;  // the shipped defaults, at the candidate's whole flexion
+  whole_only.pointing_others_min_flexion_deg = folded_params().pointing_others_min_flexion_deg;
+  EXPECT_EQ(interlock_verdict(*flat, folded_params()).pointing, interlock_verdict(*flat, whole_only).pointing);
+  FingerFlexion as_if_solid = *flat;
+  as_if_solid.planar = false;
+  as_if_solid.knuckle = {0.0f, 0.0f, 0.0f, 0.0f};
+  EXPECT_FALSE(interlock_verdict(as_if_solid, folded_params()).pointing);
+}
+
 TEST(Interlock, AVetoMovesTheMotionsProbabilityOntoUnknown) {
   std::array<float, 3> p{0.7f, 0.2f, 0.1f};
   apply_interlock({false, true}, 0, 1, 2, p);
@@ -166,6 +262,14 @@ TEST(Interlock, ThresholdsOutsideACircleAreRefused) {
   EXPECT_THROW(p.validate(), std::invalid_argument);
   p = {};
   p.pointing_others_min_flexion_deg = std::nan("");
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p = {};
+  p.pointing_others_min_knuckle_deg = -181.0;  // signed: -180 ... 180
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p.pointing_others_min_knuckle_deg = -10.0;
+  EXPECT_NO_THROW(p.validate());
+  p = {};
+  p.pointing_others_min_middle_joint_deg = 361.0;
   EXPECT_THROW(p.validate(), std::invalid_argument);
   p = {};
   p.dwell_ms = -1.0;

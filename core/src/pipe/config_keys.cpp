@@ -53,6 +53,10 @@ std::vector<Key> make_keys() {
        Number{[](P& p) -> double& { return p.interlock.pointing_index_max_flexion_deg; }, 0.0, 360.0}},
       {{"interlock", "pointing_others_min_flexion_deg"},
        Number{[](P& p) -> double& { return p.interlock.pointing_others_min_flexion_deg; }, 0.0, 360.0}},
+      {{"interlock", "pointing_others_min_knuckle_deg"},
+       Number{[](P& p) -> double& { return p.interlock.pointing_others_min_knuckle_deg; }, -180.0, 180.0}},
+      {{"interlock", "pointing_others_min_middle_joint_deg"},
+       Number{[](P& p) -> double& { return p.interlock.pointing_others_min_middle_joint_deg; }, 0.0, 360.0}},
       {{"interlock", "dwell_ms"}, Number{[](P& p) -> double& { return p.interlock.dwell_ms; }, 0.0, 10'000.0}},
 
       {{"gesture_filter", "enabled"}, Boolean{[](P& p) -> bool& { return p.filter.enabled; }}},

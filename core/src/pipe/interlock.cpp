@@ -31,6 +31,12 @@ void InterlockParams::validate() const {
   check_threshold(fist_min_middle_joint_deg, "fist_min_middle_joint_deg");
   check_threshold(pointing_index_max_flexion_deg, "pointing_index_max_flexion_deg");
   check_threshold(pointing_others_min_flexion_deg, "pointing_others_min_flexion_deg");
+  if (!std::isfinite(pointing_others_min_knuckle_deg) || pointing_others_min_knuckle_deg < -180.0 ||
+      pointing_others_min_knuckle_deg > 180.0) {
+    throw std::invalid_argument("interlock.pointing_others_min_knuckle_deg must be within -180 and 180 degrees, got " +
+                                std::to_string(pointing_others_min_knuckle_deg));
+  }
+  check_threshold(pointing_others_min_middle_joint_deg, "pointing_others_min_middle_joint_deg");
   if (!std::isfinite(dwell_ms) || dwell_ms < 0.0) {
     throw std::invalid_argument("interlock.dwell_ms must be finite and >= 0, got " + std::to_string(dwell_ms));
   }
@@ -38,6 +44,24 @@ void InterlockParams::validate() const {
 
 std::optional<FingerFlexion> long_finger_flexion(const HandFrame& frame) {
   FingerFlexion flexion;
+  // The knuckle's hinge axis, from positions alone: across the knuckles, index to little,
+  // turned so that flexion toward the palm is positive on either hand (a left hand is a
+  // mirror image, which turns a signed angle's sense).
+  const std::optional<Eigen::Vector3d> across = bone_direction(frame[Joint::IndexProximal], frame[Joint::LittleProximal]);
+  if (!across) return std::nullopt;
+  const Eigen::Vector3d hinge = frame.hand == Hand::Right ? Eigen::Vector3d(-*across) : *across;
+  // The plane through the wrist and the index and little knuckles; a hand with every valid
+  // joint in it (within 0.1 mm) is a 2-D source's.
+  const std::optional<Eigen::Vector3d> to_index = bone_direction(frame[Joint::Wrist], frame[Joint::IndexProximal]);
+  if (!to_index) return std::nullopt;
+  const Eigen::Vector3d normal = to_index->cross(*across);
+  if (normal.norm() > 1e-6) {
+    const Eigen::Vector3d n = normal.normalized();
+    const Eigen::Vector3d wrist = frame[Joint::Wrist].position.cast<double>();
+    flexion.planar = std::all_of(frame.joints.begin(), frame.joints.end(), [&](const JointPose& j) {
+      return !j.position_valid() || std::abs(n.dot(j.position.cast<double>() - wrist)) < 1e-4;
+    });
+  }
   for (std::size_t finger = 0; finger < flexion.whole.size(); ++finger) {
     const std::array<Joint, 4>& chain = kFingerChains[finger + 1];  // the long fingers, past the thumb
     Eigen::Vector3d previous = Eigen::Vector3d::Zero();
@@ -50,7 +74,13 @@ std::optional<FingerFlexion> long_finger_flexion(const HandFrame& frame) {
       if (k > 0) {
         const double angle = bend_angle(previous, *direction);
         total += angle;
+        // k == 1: wrist -> proximal against proximal -> intermediate (the knuckle);
         // k == 2: the segment proximal -> intermediate against intermediate -> distal.
+        // The knuckle in the plane the finger flexes in: the palm's fan (the wrist-to-knuckle
+        // lines splay up to 25 degrees) and abduction are sideways, and no flexion.
+        if (k == 1) {
+          flexion.knuckle[finger] = static_cast<float>(bend_angle_about(previous, *direction, hinge) * kDegreesPerRadian);
+        }
         if (k == 2) flexion.middle_joint[finger] = static_cast<float>(angle * kDegreesPerRadian);
       }
       previous = *direction;
@@ -69,7 +99,9 @@ InterlockVerdict interlock_verdict(const FingerFlexion& flexion, const Interlock
   }
   verdict.pointing = flexion.whole[0] <= params.pointing_index_max_flexion_deg;
   for (std::size_t i = 1; i < flexion.whole.size(); ++i) {
-    verdict.pointing = verdict.pointing && flexion.whole[i] >= params.pointing_others_min_flexion_deg;
+    const bool folded = flexion.planar || (flexion.knuckle[i] >= params.pointing_others_min_knuckle_deg &&
+                                           flexion.middle_joint[i] >= params.pointing_others_min_middle_joint_deg);
+    verdict.pointing = verdict.pointing && flexion.whole[i] >= params.pointing_others_min_flexion_deg && folded;
   }
   return verdict;
 }

@@ -11,7 +11,13 @@
 //   pointing : the index extended (flexion <= pointing_index_max_flexion_deg)
 //              and middle, ring and little not extended (each >=
 //              pointing_others_min_flexion_deg; low enough that fingers resting
-//              on the thumb, ASL's D, still count)
+//              on the thumb, ASL's D, still count), bent at the knuckle (each >=
+//              pointing_others_min_knuckle_deg: a claw, curled at the middle
+//              joint alone, is not folded) and at the middle joint (each >=
+//              pointing_others_min_middle_joint_deg: nor is a finger bent at the
+//              knuckle alone); the label rule's "folded" asks both, pose_rule.hpp.
+//              A hand with every joint in one plane (a 2-D source) is asked
+//              for the whole flexion alone: it shows no knuckle to read.
 //
 // A finger's flexion is the sum of the angles between successive segments of
 // wrist → proximal → intermediate → distal → tip, degrees: 0 for a straight
@@ -50,12 +56,18 @@ struct InterlockParams {
   double fist_min_middle_joint_deg = 50.0;
   double pointing_index_max_flexion_deg = 120.0;
   double pointing_others_min_flexion_deg = 95.0;
+  // Off by default (every finger passes: the knuckle's flexion is signed, within +-180, the
+  // middle joint's >= 0), so the shipped pipe is as it was; a model retrained for loosely
+  // folded points needs them (assets/models/README.md, "Retraining for Monado's hands":
+  // 10 and 25, with the whole flexion at 85).
+  double pointing_others_min_knuckle_deg = -180.0;
+  double pointing_others_min_middle_joint_deg = 0.0;
   // How long the fingers must have shown a motion, on consecutive usable
   // frames, before its onset may pass (SteadyVerdict); 0: this frame alone.
   double dwell_ms = 20.0;
 
-  // Throws std::invalid_argument unless every threshold is within [0, 360]
-  // and dwell_ms is finite and >= 0.
+  // Throws std::invalid_argument unless every threshold is within [0, 360] (the
+  // knuckle's, a signed angle, within [-180, 180]) and dwell_ms is finite and >= 0.
   void validate() const;
 };
 
@@ -63,6 +75,14 @@ struct InterlockParams {
 struct FingerFlexion {
   std::array<float, 4> whole{};         // the sum of the chain's angles
   std::array<float, 4> middle_joint{};  // the angle at the middle (PIP) joint alone
+  // The knuckle's (MCP's) flexion: wrist -> proximal against proximal -> intermediate, both
+  // projected onto the plane normal to the line across the knuckles (index to little), signed:
+  // positive toward the palm.
+  std::array<float, 4> knuckle{};
+  // Every joint in one plane through the wrist and the knuckles (within 0.1 mm): a 2-D
+  // source's hand (z = 0), whose flexion toward the camera is lost. Its knuckles and middle
+  // joints show no flexion to read, so pointing asks it for the whole flexion alone.
+  bool planar = false;
 };
 
 // The long fingers' flexion, or nullopt when a joint the chain needs has no

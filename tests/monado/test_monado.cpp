@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "handloco/io/capture_reader.hpp"
 #include "monado_run.hpp"
 #include "xr_app_support.hpp"
 
@@ -152,10 +153,10 @@ struct Wrist {
 
 std::vector<Wrist> read_right_wrist(const fs::path& recording) {
   std::vector<Wrist> wrist;
-  for (const auto& c : read_csv(recording)) {  // capture CSV v1: wrist_px is column 20
-    if (c.size() < 27 || c[0] == "t_ns" || c[1] != "right") continue;  // its `#` lines, the header, the left hand
-    wrist.push_back({std::stoll(c.at(0)), Eigen::Vector3d(std::stod(c.at(20)), std::stod(c.at(21)), std::stod(c.at(22))),
-                     Eigen::Quaterniond(std::stod(c.at(26)), std::stod(c.at(23)), std::stod(c.at(24)), std::stod(c.at(25)))});
+  for (const CaptureRow& row : read_capture(recording)) {
+    if (row.frame.hand != Hand::Right) continue;
+    const JointPose& w = row.frame[Joint::Wrist];
+    wrist.push_back({row.frame.t_ns, w.position.cast<double>(), w.orientation.cast<double>()});
   }
   return wrist;
 }

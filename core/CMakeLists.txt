@@ -22,6 +22,9 @@ add_library(handloco_core
   src/pipe/collision.cpp
   src/pipe/orbit.cpp
   src/pipe/home.cpp
+  src/pipe/floor.cpp
+  src/pipe/teleport.cpp
+  src/pipe/ground.cpp
   src/pipe/pipeline.cpp
   src/pipe/model_file.cpp
   src/pipe/config_keys.cpp
@@ -81,6 +84,7 @@ add_library(handloco_core
   src/synth/sequence.cpp
   src/synth/script.cpp
   src/synth/demo.cpp
+  src/synth/locomotion_scripts.cpp
   src/synth/realism.cpp
   src/synth/derived_orientations.cpp
 )

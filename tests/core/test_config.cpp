@@ -219,8 +219,8 @@ TEST(Config, EveryPrintedKeyIsReadAndChecked) {
   walk(defaults, {});
   // Every parameter and object printed today (the root counted): a key lost
   // from the printed file shows here; a new one updates these and docs/comfort.md.
-  EXPECT_EQ(leaves, 66u);
-  EXPECT_EQ(objects, 15u);
+  EXPECT_EQ(leaves, 88u);
+  EXPECT_EQ(objects, 18u);
 }
 
 TEST(Config, FormatAndSyntax) {

@@ -224,6 +224,11 @@ PipelineParams default_config() {
   // Home: two short still fists (home.hpp); measured never to fire on the
   // synthesizer's random sessions or the demo (docs/locomotion.md).
   p.home.enabled = true;
+  // Teleport and ground following stay off (PipelineParams' defaults): both
+  // need a map, and they change what a held point (the view holds once the
+  // aim arms) and a fist's vertical motion (the floor decides the height) do,
+  // so a replay of any capture keeps its measured trajectory unless asked
+  // (`replay --teleport`, `--ground`, or the config).
 
   p.comfort.enabled = true;
   p.comfort.max_linear_speed_mps = 1.4;

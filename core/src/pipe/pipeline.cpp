@@ -70,6 +70,9 @@ void validate(const PipelineParams& params) {
   validate(params.collision);
   validate(params.orbit);
   validate(params.home);
+  validate(params.floor);
+  validate(params.teleport);
+  validate(params.ground);
   using param_checks::positive;
   for (const OneEuroParams& p : {params.smoothing.position, params.smoothing.orientation}) {
     if (!positive(p.min_cutoff_hz) || !positive(p.derivative_cutoff_hz) || !(std::isfinite(p.beta) && p.beta >= 0.0)) {
@@ -109,6 +112,8 @@ Pipeline::Pipeline(GestureModel model, const std::string& model_name, PipelinePa
       comfort_(params_.comfort, locomotion_.view()),
       map_(std::move(map)),
       home_gesture_(params_.home),
+      teleport_(params_.teleport, params_.floor),
+      ground_(params_.ground, params_.floor),
       home_view_(locomotion_.view()),
       feature_buffer_(features_.width()),
       probability_buffer_(model_.classes.size()) {
@@ -323,11 +328,29 @@ void Pipeline::drive(Hand hand, const HandFrame* frame, const Pose* head_in, std
     glide_.start(result_.view, home_view_, head ? &head->position : nullptr, params_.home, params_.comfort);
   }
   result_.homing = glide_.active();
-  const Mode commanded = result_.homing ? Mode::Fixed : requested;
+  Mode commanded = result_.homing ? Mode::Fixed : requested;
+
+  // Teleport: aiming rides on pointing; armed, squeezing and blinking hold the view.
+  const bool gated = evidence.gated;
+  std::optional<Eigen::Vector3d> jump_to;
+  result_.teleport_marker.reset();
+  result_.teleported = false;
+  result_.fade = 0.0;
+  if (params_.teleport.enabled && map_) {
+    if (gap) teleport_.reset();
+    const std::optional<Ray> ray = frame != nullptr ? pointing_ray(*frame) : std::nullopt;
+    const TeleportEvidence aim{commanded, gated, wrist ? &*wrist : nullptr, ray ? &*ray : nullptr, &result_.view, t_ns};
+    const TeleportOutput& teleport = teleport_.update(*map_, aim);
+    if (teleport.holds_view) commanded = Mode::Fixed;
+    if (teleport.committed) home_gesture_.reset();  // the squeeze is no first half of a home
+    result_.teleport_marker = teleport.marker;
+    result_.fade = teleport.fade;
+    jump_to = teleport.jump_to;
+  }
 
   // Orbit: a new pointing engagement picks its target, and every rotation
   // onset of that engagement (a re-anchor too) pivots about it.
-  pick_orbit_target(frame, commanded, evidence.gated);
+  pick_orbit_target(frame, commanded, gated);
   if (orbit_target_ && (reanchor || locomotion_.onset_pending(Mode::Rotation))) {
     orbit_pivot_ = result_.view.orientation.conjugate() * (*orbit_target_ - result_.view.position);
   }
@@ -345,15 +368,15 @@ void Pipeline::drive(Hand hand, const HandFrame* frame, const Pose* head_in, std
   } else {
     // Smooth the wrist only while a mode uses it, from a fresh start at every onset.
     LocomotionInput in;
-    in.mode = requested;
+    in.mode = commanded;
     in.head = head_or_null;
     in.dt_s = dt_s;
     in.reanchor = reanchor;
     in.pivot = orbit_target_ ? &orbit_pivot_ : nullptr;
     in.wrist.position.setConstant(std::numeric_limits<double>::quiet_NaN());  // no frame: unusable
     if (wrist) {
-      if (requested != Mode::Fixed && params_.smoothing.enabled) {
-        if (reanchor || locomotion_.onset_pending(requested)) smoother_.reset();
+      if (commanded != Mode::Fixed && params_.smoothing.enabled) {
+        if (reanchor || locomotion_.onset_pending(commanded)) smoother_.reset();
         in.wrist = smoother_.filter(*wrist, dt_s);
       } else {
         smoother_.reset();
@@ -370,6 +393,34 @@ void Pipeline::drive(Hand hand, const HandFrame* frame, const Pose* head_in, std
   result_.mode = locomotion_.mode();
   result_.orbit_target = result_.mode == Mode::Rotation ? orbit_target_ : std::nullopt;
   const ComfortOutput& shown = comfort_.update(*target, shown_mode, pivot, dt_s);
+  // Between comfort and collision: the floor moves the view only vertically,
+  // and the walls still stop it.
+  const auto move_shown = [this](const Eigen::Vector3d& push) {
+    locomotion_.displace(push);
+    comfort_.displace(push);  // `shown` is comfort's output: now moved
+  };
+  result_.ground_followed = false;
+  const bool ground_on = params_.ground.enabled && map_;
+  if (ground_on) {
+    const GroundOutput& ground = ground_.update(*map_, shown.view, head_or_null, dt_s);
+    if (ground.lift_m != 0.0) move_shown(Eigen::Vector3d(0.0, ground.lift_m, 0.0));
+    result_.ground_followed = ground.on_floor;
+  }
+  if (jump_to) {
+    const Eigen::Vector3d eye = eye_in_world(shown.view, head_or_null);
+    double above = params_.ground.eye_height_m;
+    if (ground_on) {
+      above = ground_.eye_above_feet(head_or_null);
+      ground_.land(jump_to->y());
+    } else {
+      const FloorSample under = floor_below(*map_, eye.x(), eye.z(), eye.y(), eye.y() - map_->bounds().min.y() + 1.0,
+                                            params_.floor);
+      if (under.kind == FloorKind::Floor) above = eye.y() - under.height;
+    }
+    move_shown(*jump_to + Eigen::Vector3d(0.0, above, 0.0) - eye);
+    if (collision_) collision_->reset();  // a jump, not a sweep through the map
+    result_.teleported = true;
+  }
   result_.collision_limited = false;
   result_.clearance_m.reset();  // a map taken away (set_map) leaves no stale clearance
   if (collision_) {
@@ -391,7 +442,7 @@ void Pipeline::drive(Hand hand, const HandFrame* frame, const Pose* head_in, std
   result_.pivot = pivot;
   result_.linear_speed_mps = shown.linear_speed_mps;
   result_.angular_speed_dps = shown.angular_speed_dps;
-  result_.vignette = shown.vignette;
+  result_.vignette = std::max(shown.vignette, result_.fade * params_.teleport.fade_vignette);
   result_.comfort_limited = shown.limited;
   result_.arm_raised = result_.mode != Mode::Fixed && head && wrist &&
                        wrist->position.y() > head->position.y() - kArmRaisedBelowHeadM;

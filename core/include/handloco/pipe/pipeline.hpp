@@ -3,11 +3,14 @@
 //   HandFrame → features → classifier (MLP) → gesture filter → interlock → mode
 //   wrist → One Euro smoothing → locomotion (gain, axes, pivot) → comfort
 //         → collision and tether (only with a map) → view.
-// Beside the pipe, two aids read the same filtered mode: the home gesture
+// Beside the pipe, aids read the same filtered mode: the home gesture
 // (home.hpp: two short still fists glide the view home, and the hand's
 // gestures wait until it is there) and, with a map and rotation_pivot =
 // pointed, the orbit target (orbit.hpp: a pointing onset picks the map point
-// the index finger aims at, and the turn pivots about it).
+// the index finger aims at, and the turn pivots about it); with a map,
+// teleport (teleport.hpp: aim at floor, hold, squeeze, the eye lands there)
+// and ground following (ground.hpp: the eye a standing height above the
+// floor under it), the last between comfort and collision.
 // Collision comes last so that nothing after it can move the eye into the
 // map; what it changes is fed back to comfort and locomotion (displace()), so
 // both continue from the view that is shown (collision.hpp).
@@ -40,7 +43,9 @@
 #include "handloco/pipe/collision.hpp"
 #include "handloco/pipe/comfort.hpp"
 #include "handloco/pipe/features.hpp"
+#include "handloco/pipe/floor.hpp"
 #include "handloco/pipe/gesture_filter.hpp"
+#include "handloco/pipe/ground.hpp"
 #include "handloco/pipe/home.hpp"
 #include "handloco/hand/hand_frame.hpp"
 #include "handloco/pipe/interlock.hpp"
@@ -48,6 +53,7 @@
 #include "handloco/pipe/model_file.hpp"
 #include "handloco/pipe/one_euro.hpp"
 #include "handloco/pipe/orbit.hpp"
+#include "handloco/pipe/teleport.hpp"
 
 namespace handloco {
 
@@ -104,6 +110,9 @@ struct PipelineParams {
   CollisionParams collision{};      // config: locomotion.collision; acts only with a map
   OrbitParams orbit{};              // config: locomotion.rotation_pivot, locomotion.orbit; needs a map
   HomeParams home{};                // config: locomotion.home; off here, on in default_config()
+  FloorParams floor{};              // config: locomotion.floor: what teleport and ground call floor
+  TeleportParams teleport{};        // config: locomotion.teleport; off (needs a map)
+  GroundParams ground{};            // config: locomotion.ground; off (needs a map)
   TimingParams timing{};
   HandChoice hand = Hand::Right;    // for the two-hand step()
   double handover_ms = 1000.0;      // >= 0: with `either`, how long a released hand still holds
@@ -153,6 +162,14 @@ struct StepResult {
   std::optional<Eigen::Vector3d> orbit_target;
   bool homed = false;                      // the home gesture fired on this frame (the view glides home)
   bool homing = false;                     // the view is gliding home (gestures wait)
+  // Teleport (locomotion.teleport): the armed landing spot (world), shown
+  // until the jump; the jump's frame; the blink's darkness (0..1).
+  std::optional<Eigen::Vector3d> teleport_marker;
+  bool teleported = false;
+  double fade = 0.0;
+  // Ground following (locomotion.ground): a floor was found under the eye and
+  // the eye's height followed it this frame (false: off, or held over a gap).
+  bool ground_followed = false;
   // A mode is engaged and the locomotion wrist is higher than the head minus
   // kArmRaisedBelowHeadM (the "gorilla arm" measure); false without a head pose.
   bool arm_raised = false;
@@ -242,6 +259,8 @@ class Pipeline {
   std::optional<CollisionConstraint> collision_;  // engaged only with a map
   HomeGesture home_gesture_;
   HomeGlide glide_;
+  Teleport teleport_;
+  GroundFollower ground_;
   Pose home_view_;
   std::optional<Eigen::Vector3d> orbit_target_;  // world; held while its pointing engagement lasts
   Eigen::Vector3d orbit_pivot_ = Eigen::Vector3d::Zero();  // the target in tracking space, from the onset view

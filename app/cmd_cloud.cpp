@@ -16,6 +16,7 @@
 #endif
 #include "handloco/render/ply_writer.hpp"
 #include "handloco/render/voxel_downsample.hpp"
+#include "handloco/render/terrain_scene.hpp"
 #include "handloco/render/warehouse_scene.hpp"
 #include "path_option.hpp"
 
@@ -30,6 +31,7 @@ struct CloudOptions {
   std::string reader = "fast";
   render::PlyEncoding encoding = render::PlyEncoding::BinaryLittleEndian;
   render::WarehouseSceneParams scene;
+  bool terrain = false;  // the ground-following course instead of the warehouse
 };
 
 std::string vec3(const Eigen::Vector3f& v) {
@@ -83,7 +85,20 @@ int run_convert(const CloudOptions& options) {
   return kExitOk;
 }
 
+int run_terrain(const CloudOptions& options) {
+  const render::TerrainSceneParams params{options.scene.seed, options.scene.spacing};
+  const render::PointCloud cloud = render::generate_terrain_scene(params);
+  render::write_ply(cloud, options.output, {render::PlyEncoding::BinaryLittleEndian, false, "handloco terrain course"});
+  std::filesystem::path description = options.output;
+  description.replace_extension(".json");
+  write_file_atomically(description, render::describe_terrain_scene(cloud, params).dump(2) + "\n");
+  std::cout << "scene: terrain course, " << cloud.size() << " points (seed " << params.seed << ") -> "
+            << options.output.string() << ", " << description.string() << '\n';
+  return kExitOk;
+}
+
 int run_scene(const CloudOptions& options) {
+  if (options.terrain) return run_terrain(options);
   const render::WarehouseScene scene = render::generate_warehouse_scene(options.scene);
   render::write_ply(scene.cloud, options.output, {render::PlyEncoding::BinaryLittleEndian, false, "handloco warehouse scene"});
   std::filesystem::path description = options.output;
@@ -144,6 +159,9 @@ void add_cloud_command(CLI::App& app, Action& action) {
   scene->add_option("--bays", options->scene.bays_per_row, "rack bays along the aisle")
       ->check(CLI::Range(2, 20))
       ->option_text("N (default: 4)");
+  scene->add_flag("--terrain", options->terrain,
+                  "the ground-following course instead: a floor with a ramp, four steps and a gap in the scan "
+                  "between two walls (docs/locomotion.md, \"Ground following\"); --bays does not apply");
   scene->callback([&action, options] { action = [options] { return run_scene(*options); }; });
 }
 

@@ -55,6 +55,8 @@ struct ReplayFlags {
   std::optional<RotationPivot> rotation_pivot;
   bool no_filter = false;
   bool no_smoothing = false;
+  bool teleport = false;
+  bool ground = false;
   bool no_comfort = false;
   bool plot = false;
   bool realtime = false;
@@ -122,6 +124,12 @@ void add_replay_command(CLI::App& app, Action& action) {
                     rotation_pivot_name,
                     "head: pointing turns the view about the head (the reference); pointed: about the map point "
                     "the index finger aims at when pointing begins (orbit; needs --cloud)");
+  cmd->add_flag("--teleport", flags->teleport,
+                "teleport: point the index at the floor, hold the aim (locomotion.teleport.dwell_ms), squeeze a "
+                "short fist: the eye lands there behind a blink (locomotion.teleport; needs --cloud)");
+  cmd->add_flag("--ground", flags->ground,
+                "ground following: the eye stays a standing height above the map's floor under it and a fist "
+                "moves it along the floor (locomotion.ground; needs --cloud)");
   cmd->add_flag("--no-filter", flags->no_filter,
                 "skip the gesture filter: the per-frame argmax decides the mode (the reference design)");
   cmd->add_flag("--no-smoothing", flags->no_smoothing, "skip the One Euro filter on the wrist");
@@ -174,6 +182,11 @@ void add_replay_command(CLI::App& app, Action& action) {
         std::cerr << "replay: rotation pivot 'pointed' needs a map (--cloud) to pick targets in; without one "
                      "pointing turns the view about the head\n";
       }
+      if (flags->teleport) o.pipeline.teleport.enabled = true;
+      if (flags->ground) o.pipeline.ground.enabled = true;
+      for (auto [on, what] : {std::pair{o.pipeline.teleport.enabled, "teleport"}, std::pair{o.pipeline.ground.enabled, "ground following"}}) {
+        if (on && flags->cloud.empty()) std::cerr << "replay: " << what << " needs a map (--cloud); without one it does nothing\n";
+      }
       if (flags->no_filter) o.pipeline.filter.enabled = false;
       if (flags->no_smoothing) o.pipeline.smoothing.enabled = false;
       if (flags->no_comfort) o.pipeline.comfort.enabled = false;
@@ -224,6 +237,13 @@ void add_replay_command(CLI::App& app, Action& action) {
       if (o.pipeline.orbit.pivot == RotationPivot::Pointed && o.collision_map) {
         std::cout << "replay: orbit: " << summary["orbit_targets"].get<std::size_t>()
                   << " picked target(s) turned about\n";
+      }
+      if (o.pipeline.teleport.enabled && o.collision_map) {
+        std::cout << "replay: teleport: " << summary["teleports"].get<std::size_t>() << " teleport(s)\n";
+      }
+      if (o.pipeline.ground.enabled && o.collision_map) {
+        std::cout << "replay: ground: " << summary["ground_followed_frames"].get<std::size_t>() << " of "
+                  << summary["frames"].get<std::size_t>() << " frames followed the floor\n";
       }
       if (o.collision_map && o.pipeline.collision.enabled) {
         std::cout << "replay: collision: " << summary["collision_limited_frames"].get<std::size_t>()

@@ -13,6 +13,7 @@
 #include "command.hpp"
 #include "handloco/io/atomic_file.hpp"
 #include "handloco/synth/demo.hpp"
+#include "handloco/synth/locomotion_scripts.hpp"
 #include "handloco/synth/derived_orientations.hpp"
 #include "handloco/synth/frames.hpp"
 #include "handloco/synth/sequence.hpp"
@@ -26,6 +27,7 @@ struct SynthFlags {
   std::optional<std::int64_t> frames;
   std::optional<double> sequence_s;
   bool demo = false;
+  std::string script;  // a locomotion script (synth/locomotion_scripts.hpp); empty: none
   std::uint64_t seed = 1;
   double rate_hz = 90.0;
   std::string hands = "left,right";
@@ -139,6 +141,9 @@ int run(const SynthFlags& f) {
     if (f.demo) {
       sequence = synth::demo_sequence(f.rate_hz);
       settings.emplace_back("mode", "demo");
+    } else if (!f.script.empty()) {
+      sequence = synth::locomotion_script(*synth::locomotion_script_from_name(f.script), f.rate_hz);
+      settings.emplace_back("mode", "script " + f.script);
     } else {
       synth::SequenceOptions o;
       o.seed = f.seed;
@@ -200,8 +205,15 @@ void add_synth_command(CLI::App& app, Action& action) {
   auto* demo = cmd->add_flag("--demo", flags->demo,
                              "the scripted 30 s demo session (assets/captures/demo.capture.csv; --seed, --hands "
                              "and --families do not apply)");
-  frames->excludes(sequence)->excludes(demo);
-  sequence->excludes(demo);
+  auto* script = cmd->add_option("--script", flags->script,
+                                 "a scripted session for the aids that need a map: teleport (aim at the floor 4 m "
+                                 "ahead, hold, squeeze) or ramp-walk (16 fist strokes forward); the right hand only, "
+                                 "docs/synthesizer.md")
+                     ->check(CLI::IsMember({"teleport", "ramp-walk"}))
+                     ->option_text("teleport|ramp-walk");
+  frames->excludes(sequence)->excludes(demo)->excludes(script);
+  sequence->excludes(demo)->excludes(script);
+  demo->excludes(script);
   cmd->add_option("--seed", flags->seed, "random seed: the same seed and options give identical files")
       ->option_text("S (default: 1)");
   cmd->add_option("--rate", flags->rate_hz, "frame rate of the timestamps")
@@ -247,12 +259,14 @@ void add_synth_command(CLI::App& app, Action& action) {
 
   // Runs inside parsing, so these usage errors exit 2 like CLI11's own.
   cmd->callback([&action, flags] {
-    if (!flags->frames && !flags->sequence_s && !flags->demo) {
-      throw CLI::RequiredError("one of --frames N, --sequence SECONDS or --demo");
+    if (!flags->frames && !flags->sequence_s && !flags->demo && flags->script.empty()) {
+      throw CLI::RequiredError("one of --frames N, --sequence SECONDS, --demo or --script NAME");
     }
-    if (flags->frames && !flags->events.empty()) throw CLI::ValidationError("--events", "needs --sequence or --demo");
-    if (flags->demo && flags->proportion_sd) {
-      throw CLI::ValidationError("--proportions", "the demo's hand is the reference hand (no --demo with it)");
+    if (flags->frames && !flags->events.empty()) {
+      throw CLI::ValidationError("--events", "needs --sequence, --demo or --script");
+    }
+    if ((flags->demo || !flags->script.empty()) && flags->proportion_sd) {
+      throw CLI::ValidationError("--proportions", "a scripted session's hand is the reference hand (no --demo or --script with it)");
     }
     action = [flags] { return run(*flags); };
   });

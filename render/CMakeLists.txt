@@ -25,6 +25,7 @@ add_library(handloco_render
   # the bundled scene
   src/scan_simulator.cpp
   src/warehouse_scene.cpp
+  src/terrain_scene.cpp
 )
 add_library(handloco::render ALIAS handloco_render)
 set_target_properties(handloco_render PROPERTIES POSITION_INDEPENDENT_CODE ON)

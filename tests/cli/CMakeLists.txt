@@ -427,6 +427,38 @@ if(HANDLOCO_WITH_RENDER)
   cli_case(replay_cloud_missing EXIT 1 STDERR "no_such\\.ply" ABSENT <out>/missing/summary.json
     ARGS replay ${demo_args} --cloud ${fixtures}/no_such.ply --out <out>/missing)
   cli_case(replay_help_cloud EXIT 0 STDOUT "--cloud.*locomotion\\.collision\\.radius_m" ARGS replay --help)
+  # Teleport (docs/locomotion.md): the scripted aim-hold-squeeze in the bundled warehouse jumps
+  # once; the geometry is checked in TeleportMeasured.*. Off, the same capture never jumps.
+  cli_case(synth_script_teleport EXIT 0 STDOUT "synth: [0-9]+ rows .*-> .*teleport\\.capture\\.csv"
+    FILES <out>/teleport.capture.csv ARGS synth --script teleport --rate 72 --out <out>/teleport.capture.csv)
+  handloco_test_output(teleport_capture cli.synth_script_teleport)
+  set_tests_properties(cli.synth_script_teleport PROPERTIES FIXTURES_SETUP cli_teleport_capture)
+  set(shipped_pose --model ${PROJECT_SOURCE_DIR}/assets/models/gesture-pose.json)
+  cli_case(replay_cloud_teleport EXIT 0 STDOUT "teleport: 1 teleport\\(s\\)" FILES <out>/tp/trajectory.png
+    ARGS replay --capture ${teleport_capture}/teleport.capture.csv ${shipped_pose} --teleport --plot
+         --cloud ${PROJECT_SOURCE_DIR}/assets/scenes/warehouse.ply --out <out>/tp)
+  cli_case(replay_cloud_teleport_off EXIT 0 STDOUT "0 homes" FILES <out>/off/summary.json
+    ARGS replay --capture ${teleport_capture}/teleport.capture.csv ${shipped_pose}
+         --cloud ${PROJECT_SOURCE_DIR}/assets/scenes/warehouse.ply --out <out>/off)
+  cli_case(replay_teleport_needs_a_map EXIT 0 STDERR "teleport needs a map \\(--cloud\\)" FILES <out>/nomap/summary.json
+    ARGS replay --capture ${teleport_capture}/teleport.capture.csv ${shipped_pose} --teleport --out <out>/nomap)
+  set_tests_properties(cli.replay_cloud_teleport cli.replay_cloud_teleport_off cli.replay_teleport_needs_a_map
+    PROPERTIES FIXTURES_REQUIRED cli_teleport_capture)
+  # Ground following over the terrain course: the scripted ramp walk at 4x gain.
+  cli_case(cloud_scene_terrain EXIT 0 STDOUT "scene: terrain course, [0-9]+ points \\(seed 1\\)"
+    FILES <out>/terrain.ply <out>/terrain.json ARGS cloud scene --terrain --out <out>/terrain.ply)
+  handloco_test_output(terrain_scene cli.cloud_scene_terrain)
+  cli_case(synth_script_ramp_walk EXIT 0 STDOUT "synth: [0-9]+ rows" FILES <out>/ramp.capture.csv
+    ARGS synth --script ramp-walk --out <out>/ramp.capture.csv)
+  handloco_test_output(ramp_capture cli.synth_script_ramp_walk)
+  set_tests_properties(cli.cloud_scene_terrain cli.synth_script_ramp_walk PROPERTIES FIXTURES_SETUP cli_terrain)
+  cli_case(replay_cloud_ground EXIT 0 STDOUT "ground: [0-9]+ of [0-9]+ frames followed the floor"
+    FILES <out>/ground/trajectory.csv
+    ARGS replay --capture ${ramp_capture}/ramp.capture.csv ${shipped_pose} --ground --config ${fixtures}/gain4.json
+         --cloud ${terrain_scene}/terrain.ply --out <out>/ground)
+  set_tests_properties(cli.replay_cloud_ground PROPERTIES FIXTURES_REQUIRED "cli_fixtures;cli_terrain")
+  cli_case(synth_script_unknown EXIT 2 STDERR "--script" ARGS synth --script juggle --out <out>/x.csv)
+  cli_case(synth_script_not_with_the_demo EXIT 2 STDERR "excludes" ARGS synth --script teleport --demo --out <out>/x.csv)
 else()
   # Without render/ there is no loader: --cloud is a usage error that says so, and nothing is written.
   cli_case(replay_cloud_needs_render EXIT 2 STDERR "--cloud.*built without point-cloud support"

@@ -2,7 +2,7 @@
 //   make_cli_fixtures DIR  ->  DIR/model.json, DIR/session.capture.csv, DIR/bad_quaternion.capture.csv
 //   and, for train / eval, DIR/train.capture.csv, heldout, positions_only, unknown_label (below)
 //   and, for replay --cloud, DIR/wall.ply (tests/core/wall_map.hpp), DIR/truncated.ply, DIR/gain5.json,
-//   DIR/gain5_no_collision.json, DIR/bad_collision.json
+//   DIR/gain4.json (the ramp walk's), DIR/gain5_no_collision.json, DIR/bad_collision.json
 
 #include <cstdio>
 #include <filesystem>
@@ -106,6 +106,7 @@ int main(int argc, char** argv) {
       std::ofstream(dir / "truncated.ply") << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
                                               "property float y\nproperty float z\nend_header\n0 0 0\n";
       std::ofstream(dir / "gain5.json") << R"({"locomotion": {"translation_gain": 5}})" << '\n';
+      std::ofstream(dir / "gain4.json") << R"({"locomotion": {"translation_gain": 4}})" << '\n';
       std::ofstream(dir / "gain5_no_collision.json")
           << R"({"locomotion": {"translation_gain": 5, "collision": {"enabled": false}}})" << '\n';
       std::ofstream(dir / "bad_collision.json") << "{\"locomotion\": {\n  \"collision\": {\n    \"radius_m\": -1}}}\n";

@@ -16,7 +16,7 @@ namespace handloco::test {
 
 // The course's floor height at z; nullopt over the gap.
 //   z > -3 flat 0 | ramp up to 0.5 at z = -6 (9.5 deg) | flat 0.5 to -8 |
-//   three 0.125 m steps down, 0.4 m deep, to 0 at -9.2 | flat to -11 |
+//   four 0.125 m steps down (risers at -8, -8.4, -8.8, -9.2) to 0 | flat to -11 |
 //   a 0.8 m gap | flat 0 to -16.
 inline std::optional<double> course_height(double z) {
   if (z > -3.0) return 0.0;

@@ -54,7 +54,7 @@ TEST(Config, PrintedDefaultsNameEveryParameter) {
   EXPECT_EQ(j["format"], "handloco-config/1");
   EXPECT_EQ(j["gesture_filter"].size(), 7u);
   EXPECT_EQ(j["smoothing"]["position"].size(), 3u);
-  EXPECT_EQ(j["locomotion"].size(), 13u);
+  EXPECT_EQ(j["locomotion"].size(), 16u);
   EXPECT_EQ(j["locomotion"]["fist_mode"], "translate");  // the reference
   EXPECT_EQ(j["locomotion"]["rotation_pivot"], "head");  // the reference
   EXPECT_EQ(j["locomotion"]["orbit"], nlohmann::json::parse(R"({"cone_half_angle_deg": 5.0, "max_range_m": 10.0})"));
@@ -64,6 +64,12 @@ TEST(Config, PrintedDefaultsNameEveryParameter) {
                                       "min_median_fist_probability": 0.9, "view": null})"));
   EXPECT_EQ(j["locomotion"]["collision"], nlohmann::json::parse(R"({"enabled": true, "radius_m": 0.25, "margin_m": 1.0})"));
   EXPECT_EQ(j["locomotion"]["speed_gain"].size(), 9u);
+  // Teleport and ground following: off, as PipelineParams has them (config.cpp says why).
+  EXPECT_EQ(j["locomotion"]["teleport"]["enabled"], false);
+  EXPECT_EQ(j["locomotion"]["teleport"].size(), 11u);
+  EXPECT_EQ(j["locomotion"]["ground"], nlohmann::json::parse(R"({"enabled": false, "eye_height_m": 1.6, "max_step_m": 0.3,
+                                      "max_drop_m": 1.0, "rise_rate_mps": 0.5, "descend_rate_mps": 1.0})"));
+  EXPECT_EQ(j["locomotion"]["floor"].size(), 5u);
   EXPECT_EQ(j["comfort"].size(), 6u);
   EXPECT_EQ(j["comfort"]["vignette"].size(), 5u);
 }

@@ -328,8 +328,14 @@ TEST(OrbitPipe, TrajectoryCsvReportsTheTargetWhileItIsOrbited) {
     for (int i = 0; i < cells; ++i) at = row.rfind(',', at - 1);
     return row.substr(at + 1);
   };
-  EXPECT_EQ(tail(rows.back(), 3), ",,");  // flat hand: no target
-  const std::string cells = tail(rows[t.turned], 3);
+  // The target's three cells come before the teleport and ground flags.
+  const auto target_cells = [&tail](const std::string& row) {
+    const std::string last5 = tail(row, 5);
+    return last5.substr(0, last5.size() - 4);
+  };
+  EXPECT_EQ(tail(rows.back(), 2), "0,0");      // no teleport, no ground following
+  EXPECT_EQ(target_cells(rows.back()), ",,");  // flat hand: no target
+  const std::string cells = target_cells(rows[t.turned]);
   double x = 0, y = 0, z = 0;
   ASSERT_EQ(std::sscanf(cells.c_str(), "%lf,%lf,%lf", &x, &y, &z), 3) << cells;
   EXPECT_EQ(Eigen::Vector3d(x, y, z), *t.end().orbit_target);  // shortest round-trip digits

@@ -178,9 +178,9 @@ TEST(Replay, WritesTrajectoryAndSummary) {
   std::stringstream last(lines.back());
   std::vector<std::string> cells;
   for (std::string cell; std::getline(last, cell, ',');) cells.push_back(cell);
-  // No collision, no home, no orbit target: the last five cells (getline drops the trailing empty one).
-  EXPECT_TRUE(lines.back().ends_with(",0,0,,,")) << lines.back();
-  ASSERT_EQ(cells.size(), 18u);
+  // No collision, no home, no orbit target, no teleport, no ground following: the last seven cells.
+  EXPECT_TRUE(lines.back().ends_with(",0,0,,,,0,0")) << lines.back();
+  ASSERT_EQ(cells.size(), 21u);
   EXPECT_NEAR(std::stod(cells[7]), 0.2, 1e-6);
   EXPECT_NEAR(std::stod(cells[13]), 1.0, 1e-9);
 

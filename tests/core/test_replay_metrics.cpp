@@ -67,6 +67,16 @@ TEST(ReplayMetrics, HomesCountTheFramesTheHomeGestureFired) {
   EXPECT_EQ(summary_of(50, [](int, StepResult&) {})["homes"].get<int>(), 0);
 }
 
+TEST(ReplayMetrics, TeleportsCountTheFramesATeleportLanded) {
+  const nlohmann::json s = summary_of(50, [](int i, StepResult& step) {
+    step.teleported = i == 9 || i == 33;
+    step.fade = i >= 5 && i < 14 ? 0.5 : 0.0;  // the blink around it is no teleport
+  });
+  EXPECT_EQ(s["teleports"].get<int>(), 2);
+  EXPECT_EQ(summary_of(50, [](int, StepResult&) {})["teleports"].get<int>(), 0);
+  EXPECT_EQ(summary_of(50, [](int i, StepResult& step) { step.ground_followed = i < 30; })["ground_followed_frames"].get<int>(), 30);
+}
+
 TEST(ReplayMetrics, OrbitTargetsCountEachNewPickedPointOnce) {
   // Target A on frames 5..14 with a glitch (no target) on frame 9, then B on 20..29.
   const Eigen::Vector3d a(1, 1, -2), b(-1, 1, -3);

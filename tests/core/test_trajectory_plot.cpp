@@ -27,7 +27,7 @@ std::filesystem::path write_text(const std::string& name, const std::string& tex
 std::string row(std::int64_t t_ns, const char* mode, double x, double z, double qy = 0.0, double qw = 1.0,
                 const char* events = "0,0") {
   return std::to_string(t_ns) + ",right,fist,1,0,0," + mode + "," + std::to_string(x) + ",0," + std::to_string(z) +
-         ",0," + std::to_string(qy) + ",0," + std::to_string(qw) + "," + events + ",,,\n";
+         ",0," + std::to_string(qy) + ",0," + std::to_string(qw) + "," + events + ",,,,0,0\n";
 }
 
 // Pixels of `color` in rows [y0, y1) (default: the whole image).
@@ -90,7 +90,7 @@ TEST(TrajectoryRead, BadFilesNameTheLineAndTheProblem) {
   EXPECT_NE(expect_input_error(write_text("nomode.csv", "t_ns,view_px\n1,2\n")).find(":1: no column 'mode'"),
             std::string::npos);
   EXPECT_NE(expect_input_error(write_text("short.csv", header + "\n" + row(0, "fixed", 0, 0) + "5,right\n"))
-                .find(":3: 2 fields, the header has 19"),
+                .find(":3: 2 fields, the header has 21"),
             std::string::npos);
   EXPECT_NE(expect_input_error(write_text("mode.csv", header + "\n" + row(0, "flying", 0, 0))).find(":2: unknown mode 'flying'"),
             std::string::npos);
@@ -103,7 +103,7 @@ TEST(TrajectoryRead, BadFilesNameTheLineAndTheProblem) {
   EXPECT_NE(expect_input_error(write_text("flag.csv", header + "\n" + row(0, "fixed", 0, 0, 0.0, 1.0, "0,2")))
                 .find(":2: column home: '2' is not 0 or 1"),
             std::string::npos);
-  const std::string bad = "0,right,fist,1,0,0,fixed,0,abc,0,0,0,0,1,0,0,,,\n";  // view_py
+  const std::string bad = "0,right,fist,1,0,0,fixed,0,abc,0,0,0,0,1,0,0,,,,0,0\n";  // view_py
   EXPECT_NE(expect_input_error(write_text("number.csv", header + "\n" + bad)).find(":2: column view_py: 'abc' is not a number"), std::string::npos);
   EXPECT_NE(expect_input_error(handloco::test::output_dir() / "no_such.csv").find("cannot open"),
             std::string::npos);
@@ -142,6 +142,30 @@ TEST(TrajectoryPlot, CollisionFramesAndHomesAreMarkedAndOnlyWhenThereAreAny) {
   EXPECT_GT(count_color(marked, home_color(), 0, 520), 100u);     // one large dot and the legend
   EXPECT_GT(count_color(marked, home_color(), 520, 880), 100u);   // a dashed line across the panel
   EXPECT_GT(count_color(marked, home_color(), 880, 1240), 100u);
+}
+
+TEST(TrajectoryPlot, TeleportsAreMarkedOnThePathAndAcrossTheTimePanels) {
+  std::vector<TrajectorySample> samples = straight_run(20, -0.01);
+  EXPECT_EQ(count_color(render_trajectory_plot(samples, "test"), teleport_color()), 0u);
+  samples[60].teleport = true;
+  const RgbImage marked = render_trajectory_plot(samples, "test");
+  EXPECT_GT(count_color(marked, teleport_color(), 0, 520), 100u);
+  EXPECT_GT(count_color(marked, teleport_color(), 520, 880), 100u);
+  EXPECT_GT(count_color(marked, teleport_color(), 1240, 1500), 100u);
+}
+
+TEST(TrajectoryRead, TheTeleportColumnIsReadWherePresent) {
+  const std::string header(kTrajectoryHeader);
+  std::string text = header + "\n" + row(0, "fixed", 0, 0) + row(11'000'000, "fixed", 0, 0);
+  text.replace(text.rfind(",0,0\n"), 5, ",1,0\n");  // the second row landed a teleport
+  const auto samples = read_trajectory(write_text("teleport.csv", text));
+  ASSERT_EQ(samples.size(), 2u);
+  EXPECT_FALSE(samples[0].teleport);
+  EXPECT_TRUE(samples[1].teleport);
+  std::string bad = row(0, "fixed", 0, 0);
+  bad.replace(bad.rfind(",0,0"), 4, ",2,0");
+  EXPECT_NE(expect_input_error(write_text("teleport_bad.csv", header + "\n" + bad)).find(":2: column teleport: '2' is not 0 or 1"),
+            std::string::npos);
 }
 
 TEST(TrajectoryPlot, NeedsTwoSamples) {

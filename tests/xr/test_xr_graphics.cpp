@@ -233,7 +233,7 @@ TEST(XrGraphics, WithAMapTheOrbitTargetIsPickedDrawnAndAsInReplay) {
   std::size_t with_target = 0;
   std::string first;
   for (const auto& row : rows) {
-    ASSERT_EQ(row.size(), 19u);
+    ASSERT_EQ(row.size(), 21u);
     if (row[16].empty()) continue;
     EXPECT_EQ(row[6], "rotation");
     const std::string point = row[16] + "," + row[17] + "," + row[18];

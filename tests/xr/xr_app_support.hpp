@@ -95,7 +95,7 @@ inline std::vector<std::vector<std::string>> read_csv(const fs::path& path) {
 // gesture, mode, collision and home flags, probabilities, view poses and orbit
 // targets within 1e-5.
 inline void expect_same_trajectory(const fs::path& xr, const fs::path& reference, std::int64_t expected_offset) {
-  constexpr std::size_t kColumns = 19;  // kTrajectoryHeader's
+  constexpr std::size_t kColumns = 21;  // kTrajectoryHeader's
   const auto a = read_csv(xr);
   const auto b = read_csv(reference);
   ASSERT_EQ(a.size(), b.size()) << xr << " vs " << reference;
@@ -133,7 +133,7 @@ inline void expect_same_summary(const fs::path& xr, const fs::path& reference) {
     EXPECT_NEAR(a["seconds_per_mode"][mode].get<double>(), b["seconds_per_mode"][mode].get<double>(), 1e-6) << mode;
   }
   EXPECT_NEAR(a["arm_raised_s"].get<double>(), b["arm_raised_s"].get<double>(), 1e-6);
-  for (const char* key : {"frames", "mode_switches", "collisions", "collision_limited_frames", "homes"}) {
+  for (const char* key : {"frames", "mode_switches", "collisions", "collision_limited_frames", "homes", "teleports"}) {
     EXPECT_EQ(a[key], b[key]) << key;
   }
   EXPECT_TRUE(a["false_activations"].is_null());

@@ -179,6 +179,14 @@ std::optional<Eigen::Vector3d> first_hit(const PointIndex& map, const Ray& ray, 
   return std::nullopt;
 }
 
+bool ray_meets_floor(const PointIndex& map, const Ray& ray, double max_range, const FloorParams& params) {
+  const std::optional<Eigen::Vector3d> hit = first_hit(map, ray, max_range, kHitRadiusM);
+  if (!hit) return false;
+  const double top = hit->y() + kHitRadiusM;
+  return floor_below(map, hit->x(), hit->z(), top, top - hit->y() + params.patch_radius_m, params).kind ==
+         FloorKind::Floor;
+}
+
 std::optional<LandingSpot> landing_spot(const PointIndex& map, const Ray& ray, double max_range,
                                         const FloorParams& params) {
   const std::optional<Eigen::Vector3d> hit = first_hit(map, ray, max_range, kHitRadiusM);

@@ -172,7 +172,9 @@ const TeleportOutput& Teleport::update(const PointIndex& map, const TeleportEvid
         if (kept) {
           const Ray carried{wrist_.position + wrist_.orientation * ray_in_wrist_.origin,
                             wrist_.orientation * ray_in_wrist_.direction};
-          kept = aim(map, carried, armed_view_).has_value();
+          const Ray world{armed_view_.position + armed_view_.orientation * carried.origin,
+                          (armed_view_.orientation * carried.direction).normalized()};
+          kept = ray_meets_floor(map, world, params_.max_range_m, floor_);
         }
         if (!kept) {
           cancel();

@@ -68,6 +68,8 @@ void ReplayMetrics::add(std::int64_t t_ns, const StepResult& step, std::optional
   previous_mode_ = step.mode;
   previous_arm_raised_ = step.arm_raised;
   if (step.homed) ++homes_;
+  if (step.teleported) ++teleports_;
+  if (step.ground_followed) ++ground_frames_;
   if (step.orbit_target && (!last_orbit_target_ || *last_orbit_target_ != *step.orbit_target)) {
     ++orbit_targets_;
     last_orbit_target_ = step.orbit_target;
@@ -104,6 +106,8 @@ nlohmann::json ReplayMetrics::summary() const {
   s["mode_switches"] = mode_switches_;
   s["arm_raised_s"] = arm_raised_s_;
   s["homes"] = homes_;
+  s["teleports"] = teleports_;
+  s["ground_followed_frames"] = ground_frames_;
   s["orbit_targets"] = orbit_targets_;
   s["excluded_frames"] = excluded_;
   s["labelled_frames"] = labelled_;

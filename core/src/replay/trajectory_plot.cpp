@@ -116,6 +116,9 @@ std::vector<TrajectorySample> read_trajectory(const std::filesystem::path& path)
     if (it == header.end()) throw InputError(file, 1, "no column '" + std::string(kColumns[c]) + "' in the header");
     index[c] = static_cast<std::size_t>(it - header.begin());
   }
+  // Read where present (a file from before the column has none): header.size() when absent.
+  const std::size_t teleport_index = static_cast<std::size_t>(
+      std::find(header.begin(), header.end(), std::string_view("teleport")) - header.begin());
 
   // `header` views `line`: its names are used only above; below, only its size.
   std::vector<TrajectorySample> samples;
@@ -140,6 +143,7 @@ std::vector<TrajectorySample> read_trajectory(const std::filesystem::path& path)
     s.view.orientation = Eigen::Quaterniond(v[6], v[3], v[4], v[5]);
     s.collision = parse_flag(fields[index[9]], file, number, kColumns[9]);
     s.home = parse_flag(fields[index[10]], file, number, kColumns[10]);
+    if (teleport_index < header.size()) s.teleport = parse_flag(fields[teleport_index], file, number, "teleport");
     samples.push_back(s);
   }
   return samples;
@@ -156,6 +160,7 @@ Rgb mode_color(Mode mode) {
 
 Rgb collision_color() { return plot::kPalette[3]; }
 Rgb home_color() { return plot::kPalette[6]; }
+Rgb teleport_color() { return {23, 190, 207}; }  // cyan: no mode, curve or other event uses it
 
 RgbImage render_trajectory_plot(const std::vector<TrajectorySample>& samples, const std::string& title) {
   if (samples.size() < 2) throw std::invalid_argument("a trajectory plot needs at least two samples");
@@ -180,6 +185,7 @@ RgbImage render_trajectory_plot(const std::vector<TrajectorySample>& samples, co
   // Events on top of the path: where the map held the view, and where the view was sent home.
   add_event_dots(path.series, samples, &TrajectorySample::collision, px, forward, "collision", collision_color(), 4);
   add_event_dots(path.series, samples, &TrajectorySample::home, px, forward, "home", home_color(), 8);
+  add_event_dots(path.series, samples, &TrajectorySample::teleport, px, forward, "teleport", teleport_color(), 8);
   path.width = kWidth;
   path.height = 520;
 
@@ -201,6 +207,13 @@ RgbImage render_trajectory_plot(const std::vector<TrajectorySample>& samples, co
   for (std::size_t i = 0; i < n; ++i) {
     if (!samples[i].home) continue;
     for (plot::LineChart* chart : {&position, &rotation, &modes}) chart->markers.push_back({t[i], "home", home_color()});
+  }
+  // So does a teleport.
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!samples[i].teleport) continue;
+    for (plot::LineChart* chart : {&position, &rotation, &modes}) {
+      chart->markers.push_back({t[i], "teleport", teleport_color()});
+    }
   }
 
   const std::array<RgbImage, 4> panels = {plot::render_line_chart(path), plot::render_line_chart(position),

@@ -46,6 +46,8 @@ void TrajectoryWriter::write(std::int64_t t_ns, Hand hand, const StepResult& ste
     line_ += ',';
     if (step.orbit_target) append_number(line_, (*step.orbit_target)[axis]);
   }
+  line_ += step.teleported ? ",1" : ",0";
+  line_ += step.ground_followed ? ",1" : ",0";
   line_ += '\n';
   file_.stream() << line_;
 }

@@ -83,4 +83,10 @@ struct LandingSpot {
 std::optional<LandingSpot> landing_spot(const PointIndex& map, const Ray& ray, double max_range,
                                         const FloorParams& params);
 
+// The ray's first hit is on floor (head room not asked): what an armed
+// teleport asks of the wrist-carried ray, so that an aim drifting by a tracked
+// wrist's degree toward a wall's foot does not cancel it, while one turned up
+// the wall or off the map does.
+bool ray_meets_floor(const PointIndex& map, const Ray& ray, double max_range, const FloorParams& params);
+
 }  // namespace handloco

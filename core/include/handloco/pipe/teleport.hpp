@@ -18,8 +18,10 @@
 //   armed   the landing marker is shown and the view holds (the rotation
 //           would carry the marker away). Turning or moving the wrist past
 //           the same limits cancels, and so does the wrist-carried ray
-//           leaving the floor (carried by the wrist, not re-read from the
-//           index: the index curls on the way to the fist, and its ray with it);
+//           leaving the floor (up a wall, off the map: ray_meets_floor; carried
+//           by the wrist, not re-read from the index: the index curls on the
+//           way to the fist, and its ray with it). The marker stays where it
+//           armed;
 //   commit  a short still fist (the "squeeze": Translation for at most
 //           max_fist_ms, the wrist within max_fist_travel_m of its start)
 //           released within commit_window_ms of the hand leaving pointing.

@@ -21,6 +21,8 @@
 //   false_activations      the count behind false_activations_per_min (null
 //                          without gesture labels, like the other label-based keys)
 //   homes                  frames on which the home gesture fired
+//   teleports              frames on which a teleport landed the eye
+//   ground_followed_frames frames whose eye height followed the floor (locomotion.ground)
 //   orbit_targets          targets turned about (rotation_pivot pointed): each
 //                          new picked point counts once, a glitch inside its
 //                          engagement does not count it again
@@ -70,6 +72,8 @@ class ReplayMetrics {
   double arm_raised_s_ = 0.0;
   bool previous_arm_raised_ = false;
   std::size_t homes_ = 0;
+  std::size_t teleports_ = 0;
+  std::size_t ground_frames_ = 0;
   std::size_t orbit_targets_ = 0;
   std::optional<Eigen::Vector3d> last_orbit_target_;
   std::optional<std::int64_t> previous_t_ns_;

@@ -20,12 +20,14 @@ struct TrajectorySample {
   Pose view;
   bool collision = false;  // the collision map or tether changed this frame's view
   bool home = false;       // the home gesture fired on this frame
+  bool teleport = false;   // a teleport landed on this frame (a file from before the column: never)
 };
 
 // Reads a trajectory.csv as TrajectoryWriter writes it (kTrajectoryHeader).
 // Throws InputError (file:line: what) for a header without a column it reads,
 // a short row, a number that does not parse, an unknown mode or a collision /
-// home flag other than 0 or 1.
+// home flag other than 0 or 1. The teleport column is read where present.
+
 std::vector<TrajectorySample> read_trajectory(const std::filesystem::path& path);
 
 // Mode colours shared by every picture of the project: fixed grey,
@@ -34,6 +36,7 @@ Rgb mode_color(Mode mode);
 // The event colours: collision frames red, home events pink (no curve uses either).
 Rgb collision_color();
 Rgb home_color();
+Rgb teleport_color();
 
 // Four panels stacked: the path from above (x right, -z up: "forward" is up),
 // position x/y/z against time, the view's turn from its first orientation

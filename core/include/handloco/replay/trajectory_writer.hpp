@@ -5,7 +5,9 @@
 // `collision` is 1 on a frame whose view collision or tether changed, `home` 1
 // on the frame the home gesture fired; target_x/y/z is the world point the
 // rotation orbits (locomotion.rotation_pivot = pointed), empty when it turns
-// about the head.
+// about the head; `teleport` is 1 on the frame a teleport landed the eye,
+// `ground` 1 on a frame whose eye height followed the floor under it
+// (locomotion.ground; 0 when off or held over a gap).
 
 #include <filesystem>
 #include <string>
@@ -18,7 +20,7 @@ namespace handloco {
 
 inline constexpr std::string_view kTrajectoryHeader =
     "t_ns,hand,gesture,p_fist,p_pointing,p_unknown,mode,view_px,view_py,view_pz,view_qx,view_qy,"
-    "view_qz,view_qw,collision,home,target_x,target_y,target_z";
+    "view_qz,view_qw,collision,home,target_x,target_y,target_z,teleport,ground";
 
 class TrajectoryWriter {
  public:

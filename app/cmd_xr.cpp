@@ -64,18 +64,31 @@ void add_xr_command(CLI::App& app, Action& action) {
   cmd->add_option("--label-hand", *label_hand, "with --record-labelled: the hand that makes the gestures")
       ->check(CLI::IsMember({"left", "right"}))
       ->option_text("left|right (default: right)");
+  // Over the config: the aids that need the map (--cloud given).
+  auto aids = std::make_shared<std::pair<bool, bool>>(false, false);  // teleport, ground
+  cmd->add_flag("--teleport", aids->first,
+                "teleport: point at the floor, hold, squeeze a short fist; the landing marker is drawn for each eye "
+                "(locomotion.teleport; needs --cloud)");
+  cmd->add_flag("--ground", aids->second,
+                "ground following: the eye a standing height above the map's floor (locomotion.ground; needs --cloud)");
   auto no_edl = std::make_shared<bool>(false);
   cmd->add_flag("--no-edl", *no_edl, "no eye-dome lighting");
   cmd->add_flag("--vk-validation", options->vk_validation,
                 "VK_LAYER_KHRONOS_validation on (Debian: vulkan-validationlayers); any message makes the exit code 1");
-  cmd->callback([&action, options, config, no_edl, label_hand, cloud] {
+  cmd->callback([&action, options, config, no_edl, label_hand, cloud, aids] {
     const bool map_given = cloud->count() > 0 && !options->cloud.empty();  // --cloud "": an empty world
     const std::filesystem::path map = options->cloud;
     options->edl = !*no_edl;
     options->label_hand = *label_hand == "left" ? Hand::Left : Hand::Right;
     if (options->headless && !options->watch) options->cloud.clear();  // nothing is drawn (a watch still collides)
-    action = [options, config, map_given, map] {
+    action = [options, config, map_given, map, aids] {
       options->pipeline = config->empty() ? default_config() : load_config(*config);
+      if (aids->first) options->pipeline.teleport.enabled = true;
+      if (aids->second) options->pipeline.ground.enabled = true;
+      for (auto [on, what] : {std::pair{options->pipeline.teleport.enabled, "teleport"},
+                              std::pair{options->pipeline.ground.enabled, "ground following"}}) {
+        if (on && !map_given) std::cerr << "xr: " << what << " needs a map (--cloud); without one it does nothing\n";
+      }
       const GestureModel model = load_model(options->model);
       // A watched directory has no map yet: the watch brings each one (handloco/vulkan/live_map.hpp).
       const bool watched_dir = watched_directory(map, options->watch);

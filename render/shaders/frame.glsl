@@ -11,6 +11,7 @@ layout(set = 0, binding = 0, std140) uniform Frame {
   uvec4 size;        // x: width, y: height, z: layers, w: point count
   vec4 post;         // x: EDL strength (0: off), y: EDL radius (px), z: vignette strength, w: hand joint diameter (px)
   vec4 background;   // rgb 0..1
+  vec4 effects;      // x: fade, 0..1 (a teleport's blink: the whole frame toward black)
 } frame;
 
 // Perspective point size: a sphere of radius point.y metres at this eye depth, in pixels, clamped.

@@ -34,6 +34,7 @@ add_library(handloco_vulkan
   src/batches.cpp
   src/hand_overlay.cpp
   src/target_marker.cpp
+  src/landing_marker.cpp
   src/live_map.cpp
   src/text_dots.cpp
   src/replay_frames.cpp

@@ -11,6 +11,7 @@
 #include "core/test_hands.hpp"
 #include "handloco/io/capture_writer.hpp"
 #include "handloco/replay/replay.hpp"
+#include "handloco/vulkan/landing_marker.hpp"
 #include "handloco/vulkan/replay_frames.hpp"
 #include "render/vk_test_support.hpp"
 #include "support/png_reader.hpp"
@@ -54,7 +55,50 @@ TEST(ReplayFrames, TheHandIsPlacedByTheSameViewAndColouredByTheMode) {
   EXPECT_FALSE(replay_frame_desc(no_hand, ReplayFrameOptions{}).hand.has_value());
 }
 
+TEST(ReplayFrames, TheArmedTeleportsRingAndTheBlinkGoIntoTheFrame) {
+  StepResult step;
+  step.view = handloco::test::pose_at({0.0, 0.0, -3.0});
+  EXPECT_FALSE(replay_frame_desc(ReplayStep{0, nullptr, nullptr, step}, ReplayFrameOptions{}).landing.has_value());
+  step.teleport_marker = Eigen::Vector3d(0.2, 0.0, -6.5);
+  step.fade = 0.7;
+  const FrameDesc desc = replay_frame_desc(ReplayStep{0, nullptr, nullptr, step}, ReplayFrameOptions{});
+  ASSERT_TRUE(desc.landing.has_value());
+  EXPECT_EQ(desc.landing->color, kLandingColor);
+  EXPECT_TRUE(desc.landing->joints.front().isApprox(Eigen::Vector3f(0.2f, 0.01f, -6.5f), 1e-6f));  // on the floor, in the world
+  EXPECT_EQ(desc.landing->bones.size(), static_cast<std::size_t>(kLandingSegments + 1));  // the ring and its post
+  EXPECT_FLOAT_EQ(desc.fade, 0.7f);
+}
+
 class VkReplayFrames : public VkTest {};
+
+// The blink darkens the whole frame (fade 1: black); the ring is drawn in its green.
+TEST_F(VkReplayFrames, TheBlinkDarkensTheFrameAndTheRingIsDrawn) {
+  render::PointCloud floor;
+  for (float x = -3.0f; x < 3.0f; x += 0.05f) {
+    for (float z = -8.0f; z < 0.0f; z += 0.05f) floor.vertices.emplace_back(x, 0.0f, z, 160, 160, 160);
+  }
+  renderer->set_cloud(floor);
+  StepResult step;
+  const Pose head = handloco::test::pose_at({0.0, 1.6, 0.0}, Eigen::Quaterniond(Eigen::AngleAxisd(-0.4, Eigen::Vector3d::UnitX())));
+  ReplayFrameOptions options;
+  options.width = 160;
+  options.height = 120;
+  options.edl = false;
+  const auto draw = [&](const StepResult& s) {
+    renderer->draw(replay_frame_desc(ReplayStep{0, nullptr, &head, s}, options));
+    return renderer->read_back().at(0);
+  };
+  const RgbImage plain = draw(step);
+  StepResult armed = step;
+  armed.teleport_marker = Eigen::Vector3d(0.0, 0.0, -3.0);
+  EXPECT_EQ(count_pixels(plain, kLandingColor), 0);
+  EXPECT_GT(count_pixels(draw(armed), kLandingColor), 30);
+  StepResult dark = step;
+  dark.fade = 1.0;
+  const RgbImage black = draw(dark);
+  EXPECT_EQ(count_pixels(black, Rgb{0, 0, 0}), black.width() * black.height());
+  EXPECT_LT(count_pixels(plain, Rgb{0, 0, 0}), plain.width() * plain.height() / 2);  // not black without the blink
+}
 
 TEST_F(VkReplayFrames, BadOptionsThrow) {
   ReplayFrameOptions every0;

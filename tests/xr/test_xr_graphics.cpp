@@ -9,10 +9,12 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -251,6 +253,81 @@ TEST(XrGraphics, WithAMapTheOrbitTargetIsPickedDrawnAndAsInReplay) {
   EXPECT_EQ(pixels_of(read_png_rgb(dir / "frames" / "frame_000150.png"), Rgb{0, 220, 255}, 0, 192), 0);
   expect_same_trajectory(work_dir() / "graphics-orbit" / "out" / "trajectory.csv",
                          replay("graphics-orbit", kDemo, args), 1'000'000'000);
+}
+
+// A floor of points, 5 cm apart, x in [-3, 3], z in [-8, 2], grey (ASCII PLY): the teleport's ground.
+fs::path write_floor(const fs::path& path) {
+  fs::create_directories(path.parent_path());
+  std::ofstream ply(path);
+  std::size_t n = 0;
+  std::ostringstream body;
+  for (int i = 0; i <= 120; ++i) {
+    for (int k = 0; k <= 200; ++k) {
+      body << -3.0 + 0.05 * i << " 0 " << 2.0 - 0.05 * k << " 170 170 170\n";
+      ++n;
+    }
+  }
+  ply << "ply\nformat ascii 1.0\nelement vertex " << n
+      << "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\nproperty uchar green"
+         "\nproperty uchar blue\nend_header\n"
+      << body.str();
+  return path;
+}
+
+std::vector<fs::path> sorted_pngs(const fs::path& dir);  // below, with the watch test
+
+double mean_brightness(const RgbImage& image) {
+  double sum = 0.0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) sum += image.at(x, y).r + image.at(x, y).g + image.at(x, y).b;
+  return sum / (3.0 * image.width() * image.height());
+}
+
+// Issue 31 in the live app, with graphics on the replay runtime: the scripted aim-hold-squeeze
+// over a floor jumps once as replay does, the landing ring is drawn in both eyes while the aim
+// is armed (and never before the hand points), and the blink darkens the frame to near black.
+TEST(XrGraphics, TheTeleportsMarkerIsDrawnInBothEyesAndItJumpsAsInReplay) {
+  const fs::path dir = work_dir() / "graphics-teleport-inputs";
+  const fs::path floor = write_floor(dir / "floor.ply");
+  const fs::path capture = dir / "teleport.capture.csv";
+  const RunResult synth = run({kHandloco, "synth", "--script", "teleport", "--rate", "72", "--out", capture.string()},
+                              {}, dir.string());
+  ASSERT_EQ(synth.exit_code, 0) << synth.err;
+  const fs::path frames = dir / "frames";
+  fs::remove_all(frames);
+  Env env = graphics_env(frames, 1);
+  env["HANDLOCO_REPLAY_CAPTURE"] = capture.string();
+  env["HANDLOCO_REPLAY_RATE"] = "72";  // the capture's rate: every frame on a recorded row
+  const std::vector<std::string> args = {"--cloud", floor.string(), "--teleport"};
+  std::vector<std::string> xr_args = args;
+  xr_args.insert(xr_args.end(), {"--voxel", "0.05", "--vk-validation"});
+  const RunResult r = run_xr("graphics-teleport", env, xr_args, /*headless=*/false);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  expect_validated_clean(r);
+  EXPECT_EQ(count(r.err, "Vulkan validation"), 0u) << r.err;
+  EXPECT_EQ(read_json(work_dir() / "graphics-teleport" / "out" / "summary.json")["teleports"], 1);
+  // Frames in order: the ring in both eyes for a stretch (armed), none in the first second (resting).
+  const std::vector<fs::path> pngs = sorted_pngs(frames);
+  ASSERT_GT(pngs.size(), 300u);
+  int ringed = 0;
+  std::vector<double> brightness;
+  for (std::size_t i = 0; i < pngs.size(); ++i) {
+    const RgbImage frame = read_png_rgb(pngs[i]);
+    const int left = pixels_of(frame, Rgb{80, 230, 110}, 0, 96), right = pixels_of(frame, Rgb{80, 230, 110}, 96, 192);
+    if (i < 72) {
+      EXPECT_EQ(left + right, 0) << pngs[i];
+    }
+    ringed += left > 3 && right > 3 ? 1 : 0;
+    brightness.push_back(mean_brightness(frame));
+  }
+  EXPECT_GT(ringed, 20);  // armed about 0.8 s: dozens of frames at 72 Hz
+  std::vector<double> sorted = brightness;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_LT(sorted.front(), 0.15 * sorted[sorted.size() / 2]);  // the blink's darkest frame
+  std::printf("xr teleport: %zu frames, the ring in both eyes on %d, darkest %.1f against a median %.1f\n",
+              pngs.size(), ringed, sorted.front(), sorted[sorted.size() / 2]);
+  expect_same_trajectory(work_dir() / "graphics-teleport" / "out" / "trajectory.csv",
+                         replay("graphics-teleport", capture.string(), args), 1'000'000'000);
 }
 
 // Lit points of a room drawn in one colour: EDL and distance shade them, so what counts

@@ -14,6 +14,7 @@
 #include "handloco/render/voxel_downsample.hpp"
 #include "handloco/vulkan/external_device.hpp"
 #include "handloco/vulkan/hand_overlay.hpp"
+#include "handloco/vulkan/landing_marker.hpp"
 #include "handloco/vulkan/target_marker.hpp"
 #include "handloco/vulkan/replay_frames.hpp"  // isometry
 #include "handloco/vulkan/text_dots.hpp"
@@ -127,6 +128,8 @@ void EyeRenderer::render(EyeSwapchain& swapchain, XrSpace tracking, const Locate
   desc.other_hand->color = kOtherHandColor;
   if (prompt != nullptr) desc.text = prompt_overlay(*prompt, eyes, world_from_tracking, desc.height);
   if (step.orbit_target) desc.marker = vulkan::make_target_marker(step.orbit_target->cast<float>());
+  if (step.teleport_marker) desc.landing = vulkan::make_landing_marker(step.teleport_marker->cast<float>());
+  desc.fade = static_cast<float>(std::clamp(step.fade, 0.0, 1.0));
 
   const VkImage image = swapchain.acquire();
   try {

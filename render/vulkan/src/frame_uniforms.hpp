@@ -18,8 +18,9 @@ struct FrameUniforms {
   std::uint32_t size[4];  // width, height, layers, point count
   float post[4];        // EDL strength (0 = off), EDL radius px, vignette strength, joint diameter px
   float background[4];  // rgb 0..1
+  float effects[4];     // fade 0..1, unused
 };
-static_assert(sizeof(FrameUniforms) == 2 * 128 + 4 * 16, "std140 layout of frame.glsl's Frame block");
+static_assert(sizeof(FrameUniforms) == 2 * 128 + 5 * 16, "std140 layout of frame.glsl's Frame block");
 
 inline void store(float (&out)[16], const Eigen::Matrix4f& m) { std::memcpy(out, m.data(), sizeof(out)); }
 

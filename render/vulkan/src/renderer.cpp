@@ -53,6 +53,7 @@ void check_desc(const FrameDesc& d) {
     fail("point size: radius >= 0 and 1 <= min <= max pixels");
   }
   if (!(d.vignette >= 0.0f && d.vignette <= 1.0f)) fail("the vignette strength must be in 0..1");
+  if (!(d.fade >= 0.0f && d.fade <= 1.0f)) fail("the fade must be in 0..1");
   if (!(d.ipd_m >= 0.0f && d.ipd_m < 1.0f)) fail("the IPD must be in 0..1 m");
   if (!(d.edl_strength >= 0.0f) || !(d.edl_radius_px >= 0.0f)) fail("EDL strength and radius must be >= 0");
   if (d.eyes.size() > 2) fail("at most two eyes");
@@ -323,6 +324,7 @@ FrameStats Renderer::Impl::draw(const FrameDesc& desc, const ImageTarget* target
   u.background[1] = desc.background.g / 255.0f;
   u.background[2] = desc.background.b / 255.0f;
   u.background[3] = 1.0f;
+  u.effects[0] = desc.fade;
   std::memcpy(uniforms.mapped, &u, sizeof(u));
 
   // Cull the batches against the frustum of every view (or the frozen one).
@@ -370,7 +372,7 @@ FrameStats Renderer::Impl::draw(const FrameDesc& desc, const ImageTarget* target
 // end points (drawn as lines). Returns the joint count.
 std::uint32_t Renderer::Impl::put_hands(const FrameDesc& desc, std::uint32_t& line_vertices) {
   std::vector<const HandOverlay*> hands;
-  for (const auto* hand : {&desc.hand, &desc.other_hand, &desc.text, &desc.marker}) {
+  for (const auto* hand : {&desc.hand, &desc.other_hand, &desc.text, &desc.marker, &desc.landing}) {
     if (*hand) hands.push_back(&**hand);
   }
   auto* out = static_cast<render::CloudVertex*>(hand_vertices.mapped);
@@ -497,7 +499,7 @@ void Renderer::Impl::record(const FrameDesc& desc, RasterPath path, const std::v
         vkCmdDraw(cmd, hand_joints, 1, 0, 0);
       }
     }
-    if (desc.vignette > 0.0f) {
+    if (desc.vignette > 0.0f || desc.fade > 0.0f) {  // the vignette's pass also blinks
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, l.vignette);
       vkCmdDraw(cmd, 3, 1, 0, 0);
     }

@@ -68,6 +68,7 @@ struct FrameDesc {
   float edl_strength = 0.1f;  // Potree's response scale (300 x strength); 0.1 outlines depth edges, shades slopes lightly
   float edl_radius_px = 1.4f;
   float vignette = 0.0f;  // 0..1: how much the corners darken
+  float fade = 0.0f;      // 0..1: how dark the whole frame is (a teleport's blink; 1: black)
   Rgb background{0, 0, 0};
   std::optional<HandOverlay> hand;
   std::optional<HandOverlay> other_hand;  // XR shows both hands: the one not steering, in its own colour
@@ -75,6 +76,8 @@ struct FrameDesc {
   std::optional<HandOverlay> text;
   // The orbit target (target_marker.hpp), drawn like a hand: a dot and its cross.
   std::optional<HandOverlay> marker;
+  // The armed teleport's landing spot (landing_marker.hpp): a ring on the floor.
+  std::optional<HandOverlay> landing;
   float joint_px = 7.0f;  // diameter of a hand joint's dot
   // XR: each eye's pose and field of view as the runtime locates them (one entry: mono; two:
   // stereo, left then right). When set, they replace view, stereo, ipd_m and the lens's field

@@ -311,6 +311,54 @@ TEST(TeleportMeasured, ATurningPointAWorkingFistAndAnAimAtTheSkyNeverJump) {
   EXPECT_EQ(run_session(model, synth::teleport_sequence(90.0), 1, map, default_config()).teleports, 0);
 }
 
+// A 15 m trip down the corridor: teleport hops (aimed 5 m ahead) against the
+// reference's fist strokes (0.35 m each, at gains 1 and 4), on the same map and
+// the same hand. Seconds until the eye is 15 m on, seconds with the arm raised
+// (StepResult::arm_raised) and with a gesture held (the filter in a mode).
+struct Trip {
+  double seconds = -1.0;  // to 15 m; -1: never got there
+  double arm_raised_s = 0.0, held_s = 0.0;
+  int teleports = 0;
+};
+Trip trip(const GestureModel& model, const synth::Sequence& seq, const PipelineParams& params) {
+  Pipeline pipeline(model, "gesture-pose.json", params, Pose{}, test::corridor_map());
+  Trip t;
+  std::optional<std::int64_t> start, previous;
+  synth::render_sequence(seq, synth::TrackerNoise{}, 1, [&](const CaptureRow& row, std::optional<synth::Family>) {
+    if (row.frame.hand != Hand::Right) return;
+    const Pose* head = row.head ? &*row.head : nullptr;
+    const StepResult& r = pipeline.step(row.frame, head);
+    if (!start) start = row.frame.t_ns;
+    const double dt = previous ? static_cast<double>(row.frame.t_ns - *previous) * 1e-9 : 0.0;
+    previous = row.frame.t_ns;
+    if (t.seconds < 0.0) {
+      t.arm_raised_s += r.arm_raised ? dt : 0.0;
+      t.held_s += r.hands[static_cast<std::size_t>(Hand::Right)].decision.mode != Mode::Fixed ? dt : 0.0;
+      t.teleports += r.teleported ? 1 : 0;
+      if (-eye_in_world(r.view, head).z() >= 15.0) t.seconds = static_cast<double>(row.frame.t_ns - *start) * 1e-9;
+    }
+  });
+  return t;
+}
+
+TEST(TeleportMeasured, AFifteenMetreTripByTeleportTakesAFractionOfTheFistStrokesTime) {
+  const GestureModel model = load_model(kAssets / "models/gesture-pose.json");
+  const Trip hops = trip(model, synth::teleport_sequence(90.0, 5.0, 5), teleport_config());
+  PipelineParams gain4 = default_config();
+  gain4.locomotion.translation_gain = 4.0;
+  const Trip strokes = trip(model, synth::ramp_walk_sequence(90.0, 50), default_config());
+  const Trip strokes4 = trip(model, synth::ramp_walk_sequence(90.0, 20), gain4);
+  std::printf("15 m trip: teleport %.1f s (%d hops, held %.1f s, arm raised %.1f s); fist strokes at gain 1 %.1f s "
+              "(held %.1f s, arm raised %.1f s), at gain 4 %.1f s (held %.1f s, arm raised %.1f s)\n",
+              hops.seconds, hops.teleports, hops.held_s, hops.arm_raised_s, strokes.seconds, strokes.held_s,
+              strokes.arm_raised_s, strokes4.seconds, strokes4.held_s, strokes4.arm_raised_s);
+  ASSERT_GT(hops.seconds, 0.0);
+  ASSERT_GT(strokes.seconds, 0.0);
+  ASSERT_GT(strokes4.seconds, 0.0);
+  EXPECT_LT(hops.seconds, 0.5 * strokes4.seconds);
+  EXPECT_LT(hops.held_s, strokes4.held_s);
+}
+
 // 20 two-minute sessions per rate (80 min in all) unless
 // HANDLOCO_TELEPORT_SESSIONS_PER_RATE asks for more: docs/locomotion.md's
 // figure comes from a longer run of this same test.

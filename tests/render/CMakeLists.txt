@@ -21,6 +21,7 @@ if(TARGET handloco::pcl_reference)
 endif()
 handloco_render_test(test_voxel_downsample test_voxel_downsample.cpp)
 handloco_render_test(test_warehouse_scene test_warehouse_scene.cpp)
+handloco_render_test(test_terrain_scene test_terrain_scene.cpp)
 handloco_render_test(test_cloud_corruption test_cloud_corruption.cpp)
 handloco_render_test(test_cloud_watch test_cloud_watch.cpp)
 # The PLY/PCD fuzz seeds and saved crashes (tests/fuzz), replayed without libFuzzer.

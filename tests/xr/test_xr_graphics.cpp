@@ -313,7 +313,7 @@ TEST(XrGraphics, TheTeleportsMarkerIsDrawnInBothEyesAndItJumpsAsInReplay) {
   std::vector<double> brightness;
   for (std::size_t i = 0; i < pngs.size(); ++i) {
     const RgbImage frame = read_png_rgb(pngs[i]);
-    const int left = pixels_of(frame, Rgb{80, 230, 110}, 0, 96), right = pixels_of(frame, Rgb{80, 230, 110}, 96, 192);
+    const int left = pixels_of(frame, Rgb{200, 90, 255}, 0, 96), right = pixels_of(frame, Rgb{200, 90, 255}, 96, 192);
     if (i < 72) {
       EXPECT_EQ(left + right, 0) << pngs[i];
     }

@@ -37,9 +37,11 @@ Pose rest_wrist() {
 
 }  // namespace
 
-Sequence teleport_sequence(double rate_hz, double aim_distance_m) {
+Sequence teleport_sequence(double rate_hz, double aim_distance_m, int hops) {
   if (!(aim_distance_m > 0.5)) throw std::invalid_argument("teleport_sequence: aim distance must be > 0.5 m");
-  Sequence seq = standing(rate_hz, 5000, "handloco synth --script teleport: aim at the floor, hold, squeeze");
+  if (hops < 1) throw std::invalid_argument("teleport_sequence: at least one hop");
+  const std::int64_t hop_ms = 2600, end_ms = hops == 1 ? 5000 : 1000 + hops * hop_ms + 1000;
+  Sequence seq = standing(rate_hz, end_ms, "handloco synth --script teleport: aim at the floor, hold, squeeze");
   const Pose rest = rest_wrist();
   // Pointing, thumb up (the demo's pointing hand), straight ahead and pitched
   // down so the fingers' line meets the floor aim_distance_m ahead of the wrist.
@@ -48,11 +50,23 @@ Sequence teleport_sequence(double rate_hz, double aim_distance_m) {
   const double pitch = std::atan2(aim.position.y(), aim_distance_m) * 180.0 / std::numbers::pi;
   aim.orientation =
       (about(Eigen::Vector3d::UnitX(), -pitch) * about(Eigen::Vector3d::UnitZ(), -80.0)).normalized();
-  seq.hands.push_back(scripted_track(Hand::Right, true,
-                                     {{Family::Relaxed, 0, 0, 1000, WristMotion::Hold, rest, rest},
-                                      {Family::Pointing, 1000, 250, 3000, WristMotion::Hold, aim, aim},
-                                      {Family::Fist, 3000, 80, 3250, WristMotion::Hold, aim, aim},
-                                      {Family::Relaxed, 3250, 120, 5000, WristMotion::Hold, aim, aim}}));
+  if (hops == 1) {
+    seq.hands.push_back(scripted_track(Hand::Right, true,
+                                       {{Family::Relaxed, 0, 0, 1000, WristMotion::Hold, rest, rest},
+                                        {Family::Pointing, 1000, 250, 3000, WristMotion::Hold, aim, aim},
+                                        {Family::Fist, 3000, 80, 3250, WristMotion::Hold, aim, aim},
+                                        {Family::Relaxed, 3250, 120, 5000, WristMotion::Hold, aim, aim}}));
+    return seq;
+  }
+  std::vector<ScriptStep> steps{{Family::Relaxed, 0, 0, 1000, WristMotion::Hold, rest, rest}};
+  for (int i = 0; i < hops; ++i) {
+    const std::int64_t t = 1000 + i * hop_ms;
+    const bool last = i + 1 == hops;
+    steps.push_back({Family::Pointing, t, 250, t + 1600, WristMotion::Hold, aim, aim});
+    steps.push_back({Family::Fist, t + 1600, 80, t + 1850, WristMotion::Hold, aim, aim});
+    steps.push_back({Family::Relaxed, t + 1850, 120, last ? end_ms : t + hop_ms, WristMotion::Hold, aim, aim});
+  }
+  seq.hands.push_back(scripted_track(Hand::Right, true, steps));
   return seq;
 }
 

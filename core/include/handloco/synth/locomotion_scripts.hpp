@@ -7,7 +7,9 @@
 //
 //   teleport   rest 1 s; point at the floor aim_distance_m ahead (the wrist
 //              pitched so the index's ray meets y = 0 there) and hold it 2 s;
-//              squeeze a 250 ms fist; rest to the end (5 s).
+//              squeeze a 250 ms fist; rest to the end (5 s). With hops > 1,
+//              the hops follow each other faster: point 1.6 s, squeeze 250 ms,
+//              rest 0.75 s (2.6 s a hop), and 1 s of rest at the end.
 //   ramp-walk  `strokes` fist strokes forward (each 0.35 m in 0.9 s, the hand
 //              also rising 6 cm, which ground following must ignore), the
 //              hand reopened and brought back between them (0.6 s).
@@ -20,7 +22,7 @@
 
 namespace handloco::synth {
 
-Sequence teleport_sequence(double rate_hz, double aim_distance_m = 4.0);
+Sequence teleport_sequence(double rate_hz, double aim_distance_m = 4.0, int hops = 1);
 Sequence ramp_walk_sequence(double rate_hz, int strokes = 16);
 
 enum class LocomotionScript : std::uint8_t { Teleport, RampWalk };

@@ -2,7 +2,7 @@
 // The armed teleport's landing spot as the operator sees it: a ring lying on
 // the floor where the eye will land, a dot at its centre and a short post up
 // from it (so a spot far along the floor, seen edge-on, still shows), in a
-// green no mode, prompt or the orbit target uses
+// violet no mode, prompt, hand or the orbit target uses
 // (locomotion.teleport; core/include/handloco/pipe/teleport.hpp).
 
 #include <Eigen/Core>
@@ -11,7 +11,7 @@
 
 namespace handloco::vulkan {
 
-inline constexpr Rgb kLandingColor{80, 230, 110};  // green
+inline constexpr Rgb kLandingColor{200, 90, 255};  // violet
 inline constexpr float kLandingRingM = 0.3f;       // the ring's radius: about a person's footprint
 inline constexpr float kLandingPostM = 0.4f;
 inline constexpr int kLandingSegments = 32;

@@ -255,25 +255,6 @@ TEST(XrGraphics, WithAMapTheOrbitTargetIsPickedDrawnAndAsInReplay) {
                          replay("graphics-orbit", kDemo, args), 1'000'000'000);
 }
 
-// A floor of points, 5 cm apart, x in [-3, 3], z in [-8, 2], grey (ASCII PLY): the teleport's ground.
-fs::path write_floor(const fs::path& path) {
-  fs::create_directories(path.parent_path());
-  std::ofstream ply(path);
-  std::size_t n = 0;
-  std::ostringstream body;
-  for (int i = 0; i <= 120; ++i) {
-    for (int k = 0; k <= 200; ++k) {
-      body << -3.0 + 0.05 * i << " 0 " << 2.0 - 0.05 * k << " 170 170 170\n";
-      ++n;
-    }
-  }
-  ply << "ply\nformat ascii 1.0\nelement vertex " << n
-      << "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\nproperty uchar green"
-         "\nproperty uchar blue\nend_header\n"
-      << body.str();
-  return path;
-}
-
 std::vector<fs::path> sorted_pngs(const fs::path& dir);  // below, with the watch test
 
 double mean_brightness(const RgbImage& image) {

@@ -120,6 +120,29 @@ TEST(XrHeadless, AGivenCloudIsTheCollisionMapAsInReplay) {
   EXPECT_EQ(read_json(work_dir() / "collision_free/out/summary.json")["collisions"].get<int>(), 0);
 }
 
+// Teleport and ground following (docs/locomotion.md) headless on the replay runtime: the
+// scripted aim-hold-squeeze over a floor jumps once, and every frame, the ground column
+// included, is replay's.
+TEST(XrHeadless, TeleportAndGroundFollowingAreAsInReplay) {
+  const fs::path inputs = work_dir() / "teleport_inputs";
+  const fs::path floor = write_floor(inputs / "floor.ply");
+  const fs::path capture = inputs / "teleport.capture.csv";
+  const RunResult synth = run({kHandloco, "synth", "--script", "teleport", "--rate", "72", "--seed", "2", "--out",
+                               capture.string()}, {}, inputs.string());
+  ASSERT_EQ(synth.exit_code, 0) << synth.err;
+  Env env = xr_env(capture.string());
+  env["HANDLOCO_REPLAY_RATE"] = "72";
+  const std::vector<std::string> args = {"--cloud", floor.string(), "--teleport", "--ground"};
+  const RunResult r = run_xr("teleport", env, args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_validated_clean(r);
+  EXPECT_EQ(read_json(work_dir() / "teleport/out/summary.json")["teleports"], 1);
+  EXPECT_GT(read_json(work_dir() / "teleport/out/summary.json")["ground_followed_frames"].get<int>(), 300);
+  const fs::path reference = replay("teleport", capture.string(), args);
+  expect_same_trajectory(work_dir() / "teleport/out/trajectory.csv", reference, 1'000'000'000);
+  expect_same_summary(work_dir() / "teleport/out/summary.json", reference.parent_path() / "summary.json");
+}
+
 TEST(XrHeadless, WatchingAMissingPathIsAClearError) {
   const RunResult r = run_xr("watch_missing", xr_env(kDemo), {"--cloud", (work_dir() / "no_maps").string(), "--watch"});
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;

@@ -75,6 +75,25 @@ inline fs::path replay(const std::string& name, const std::string& capture, cons
   return dir / "trajectory.csv";
 }
 
+// A floor of points, 5 cm apart, x in [-3, 3], z in [-8, 2], grey (ASCII PLY): the teleport's ground.
+inline fs::path write_floor(const fs::path& path) {
+  fs::create_directories(path.parent_path());
+  std::ofstream ply(path);
+  std::size_t n = 0;
+  std::ostringstream body;
+  for (int i = 0; i <= 120; ++i) {
+    for (int k = 0; k <= 200; ++k) {
+      body << -3.0 + 0.05 * i << " 0 " << 2.0 - 0.05 * k << " 170 170 170\n";
+      ++n;
+    }
+  }
+  ply << "ply\nformat ascii 1.0\nelement vertex " << n
+      << "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\nproperty uchar green"
+         "\nproperty uchar blue\nend_header\n"
+      << body.str();
+  return path;
+}
+
 inline std::vector<std::vector<std::string>> read_csv(const fs::path& path) {
   std::ifstream in(path);
   std::vector<std::vector<std::string>> rows;
@@ -92,8 +111,8 @@ inline std::vector<std::vector<std::string>> read_csv(const fs::path& path) {
 }
 
 // Same frames (t_ns shifted by the runtime's constant offset), same hand,
-// gesture, mode, collision and home flags, probabilities, view poses and orbit
-// targets within 1e-5.
+// gesture, mode, collision, home, teleport and ground flags, probabilities, view
+// poses and orbit targets within 1e-5.
 inline void expect_same_trajectory(const fs::path& xr, const fs::path& reference, std::int64_t expected_offset) {
   constexpr std::size_t kColumns = 21;  // kTrajectoryHeader's
   const auto a = read_csv(xr);
@@ -104,7 +123,7 @@ inline void expect_same_trajectory(const fs::path& xr, const fs::path& reference
     ASSERT_EQ(a[i].size(), kColumns);
     ASSERT_EQ(b[i].size(), kColumns);
     EXPECT_EQ(std::stoll(a[i][0]) - std::stoll(b[i][0]), expected_offset) << "row " << i;
-    for (std::size_t c : {1u, 2u, 6u, 14u, 15u}) EXPECT_EQ(a[i][c], b[i][c]) << "row " << i << " column " << c;
+    for (std::size_t c : {1u, 2u, 6u, 14u, 15u, 19u, 20u}) EXPECT_EQ(a[i][c], b[i][c]) << "row " << i << " column " << c;
     for (std::size_t c = 3; c < kColumns; ++c) {
       if (c == 6 || c == 14 || c == 15) continue;
       if (b[i][c].empty()) {

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "handloco/pipe/collision.hpp"
+#include "handloco/pipe/floor.hpp"
 #include "handloco/pipe/orbit.hpp"
 #include "handloco/pipe/point_index.hpp"
 
@@ -164,6 +165,44 @@ void BM_OrbitPick10M(benchmark::State& state) {
   state.counters["hit_fraction"] = static_cast<double>(hits) / static_cast<double>(std::max<std::size_t>(picks, 1));
 }
 BENCHMARK(BM_OrbitPick10M)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+// Teleport (teleport.hpp, floor.hpp): the aim, cast every frame the hand points, from eyes
+// along the walk aiming 5-25 degrees below level in turning directions, 20 m range: the
+// first hit, the floor's plane there, the ray met with it, the floor and head room checked.
+void BM_TeleportAim10M(benchmark::State& state) {
+  const PointIndex& map = *big_map();
+  const auto views = walk(20'000);
+  std::size_t i = 0, landed = 0, aims = 0;
+  for (auto _ : state) {
+    const double heading = 0.37 * static_cast<double>(i);
+    const double down = -std::tan((5.0 + 20.0 * static_cast<double>(i % 11) / 10.0) * 3.14159265358979 / 180.0);
+    const handloco::Ray ray{views[i].position, Eigen::Vector3d(std::cos(heading), down, std::sin(heading)).normalized()};
+    const auto spot = handloco::landing_spot(map, ray, 20.0, handloco::FloorParams{});
+    landed += spot ? 1 : 0;
+    ++aims;
+    benchmark::DoNotOptimize(spot);
+    i = (i + 1) % views.size();
+  }
+  state.counters["landed_fraction"] = static_cast<double>(landed) / static_cast<double>(std::max<std::size_t>(aims, 1));
+}
+BENCHMARK(BM_TeleportAim10M)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+// Ground following (ground.hpp): the floor under the eye, every frame it is on.
+void BM_GroundFloor10M(benchmark::State& state) {
+  const PointIndex& map = *big_map();
+  const auto views = walk(20'000);
+  std::size_t i = 0, floors = 0, steps = 0;
+  for (auto _ : state) {
+    const Eigen::Vector3d eye = views[i].position;
+    const auto floor = handloco::floor_below(map, eye.x(), eye.z(), 0.3, 1.3, handloco::FloorParams{});
+    floors += floor.kind == handloco::FloorKind::Floor ? 1 : 0;
+    ++steps;
+    benchmark::DoNotOptimize(floor);
+    i = (i + 1) % views.size();
+  }
+  state.counters["floor_fraction"] = static_cast<double>(floors) / static_cast<double>(std::max<std::size_t>(steps, 1));
+}
+BENCHMARK(BM_GroundFloor10M)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 }  // namespace
 

@@ -440,6 +440,8 @@ if(HANDLOCO_WITH_RENDER)
   cli_case(replay_cloud_teleport_off EXIT 0 STDOUT "0 homes" FILES <out>/off/summary.json
     ARGS replay --capture ${teleport_capture}/teleport.capture.csv ${shipped_pose}
          --cloud ${PROJECT_SOURCE_DIR}/assets/scenes/warehouse.ply --out <out>/off)
+  cli_case(replay_demo_never_teleports EXIT 0 STDOUT "teleport: 0 teleport\\(s\\)" FILES <out>/demo/summary.json
+    ARGS replay ${demo_args} --teleport --ground --cloud ${PROJECT_SOURCE_DIR}/assets/scenes/warehouse.ply --out <out>/demo)
   cli_case(replay_teleport_needs_a_map EXIT 0 STDERR "teleport needs a map \\(--cloud\\)" FILES <out>/nomap/summary.json
     ARGS replay --capture ${teleport_capture}/teleport.capture.csv ${shipped_pose} --teleport --out <out>/nomap)
   set_tests_properties(cli.replay_cloud_teleport cli.replay_cloud_teleport_off cli.replay_teleport_needs_a_map

@@ -44,6 +44,7 @@ struct Key {
   Eigen::Vector3d p;
   double yaw_deg;
   const char* curls;
+  double pitch_deg = 0.0;  // about +X after the yaw: negative tips the fingers down
 };
 
 // The session's keyframes (the hands hold between keys of equal pose; curls change over 0.3 s).
@@ -82,14 +83,14 @@ std::vector<Key> session_keys() {
   };
 }
 
-fs::path write_timeline(const fs::path& path) {
+fs::path write_timeline(const fs::path& path, std::vector<Key> keys = session_keys()) {
   fs::create_directories(path.parent_path());
   std::ofstream out(path);
   out << "t,hand,px,py,pz,qx,qy,qz,qw,little,ring,middle,index,thumb\n";
-  std::vector<Key> keys = session_keys();
   std::stable_sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) { return a.t < b.t; });
   for (const Key& k : keys) {
-    const Eigen::Quaterniond q(Eigen::AngleAxisd(k.yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitY()));
+    const Eigen::Quaterniond q = Eigen::AngleAxisd(k.yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitY()) *
+                                 Eigen::AngleAxisd(k.pitch_deg * M_PI / 180.0, Eigen::Vector3d::UnitX());
     out << k.t << ',' << k.hand << ',' << k.p.x() << ',' << k.p.y() << ',' << k.p.z() << ',' << q.x() << ',' << q.y()
         << ',' << q.z() << ',' << q.w() << ',' << k.curls << '\n';
   }
@@ -289,6 +290,76 @@ TEST(Monado, HeadlessSessionSteersAndItsRecordingReplaysTheSame) {
             << " m, " << worst_deg << " deg at worst\n";
   EXPECT_LT(worst_m, 1e-4);
   EXPECT_LT(worst_deg, 1e-3);
+}
+
+// Teleport (docs/locomotion.md) on Monado, headless: Monado's right hand points at a floor
+// 4 m ahead (the wrist tipped 20 degrees down: its pointing index runs level and a little to
+// the left with the wrist level), holds still, squeezes a short fist and opens. Monado's own
+// hand, a model no one here wrote, through the shipped model: one jump, along where the
+// index aimed, facing as before, the eye's height kept; the recording replays to the same.
+constexpr double kAimPitchDeg = -20.0;
+
+std::vector<Key> teleport_keys() {
+  return {
+      {0.0, "right", kRight0, 0, kOpen},
+      {1.0, "right", kRight0, 0, kOpen},
+      {1.3, "right", kRight0, 0, kPoint, kAimPitchDeg},
+      {3.0, "right", kRight0, 0, kPoint, kAimPitchDeg},
+      {3.3, "right", kRight0, 0, kFist, kAimPitchDeg},
+      {3.6, "right", kRight0, 0, kOpen, kAimPitchDeg},
+      {5.0, "right", kRight0, 0, kOpen, kAimPitchDeg},
+      {0.0, "left", kLeft0, 0, kOpen},
+      {5.0, "left", kLeft0, 0, kOpen},
+  };
+}
+
+TEST(Monado, HeadlessTeleportLandsWhereMonadosHandPointsAndReplaysTheSame) {
+  const auto build = monado_or_skip();
+  if (!build) GTEST_SKIP() << "Monado is not built (scripts/build-monado)";
+  const fs::path dir = work_dir();
+  const fs::path floor = xr_test::write_floor(dir / "floor.ply");
+  SessionSpec spec;
+  spec.dir = dir / "session";
+  spec.timeline = write_timeline(dir / "hands.csv", teleport_keys());
+  spec.timeline_s = 5.0;
+  const std::vector<std::string> args = {"--config", write_config(dir / "config.json").string(), "--cloud",
+                                         floor.string(), "--teleport"};
+  spec.xr_args = args;
+  spec.xr_args.insert(spec.xr_args.begin(), "--headless");
+  spec.xr_args.insert(spec.xr_args.end(), {"--record", (dir / "recorded.capture.csv").string()});
+  const SessionRun run = run_session(*build, spec);
+  ASSERT_EQ(run.exit_code, 0) << run.handloco_err;
+  expect_no_xr_error(run);
+  EXPECT_EQ(read_json(run.out / "summary.json")["teleports"], 1);
+  // The jump: the one row whose view moved by more than a hand can in a frame.
+  const std::vector<Row> rows = read_trajectory(run.out / "trajectory.csv");
+  std::size_t jumps = 0, at = 0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    if ((rows[i].p - rows[i - 1].p).norm() > 0.5) {
+      ++jumps;
+      at = i;
+    }
+  }
+  ASSERT_EQ(jumps, 1u);
+  const Eigen::Vector3d moved = rows[at].p - rows[at - 1].p;
+  const Eigen::Vector2d ahead(-0.20, -0.98);  // Monado's pointing index, level, from the recording
+  const double off_deg = std::acos(std::clamp(Eigen::Vector2d(moved.x(), moved.z()).normalized().dot(ahead.normalized()),
+                                              -1.0, 1.0)) * 180 / M_PI;
+  EXPECT_GT(moved.norm(), 2.5);
+  EXPECT_LT(moved.norm(), 5.0);
+  EXPECT_LT(off_deg, 10.0) << moved.transpose();
+  EXPECT_LT(std::abs(moved.y()), 0.02) << "the eye's height over the level floor kept";
+  EXPECT_LT(rows[at].q.angularDistance(rows[at - 1].q), 1e-9) << "facing as before";
+  std::cout << "measured: Monado teleport " << moved.norm() << " m, " << off_deg << " deg off the index's heading, "
+            << moved.y() << " m of height\n";
+  // The recording, replayed: the same jump on the same frame.
+  const fs::path replayed = xr_test::replay("replayed", (dir / "recorded.capture.csv").string(), args);
+  const std::vector<Row> again = read_trajectory(replayed);
+  ASSERT_EQ(again.size(), rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    ASSERT_EQ(again[i].mode, rows[i].mode) << "row " << i;
+    EXPECT_LT((again[i].p - rows[i].p).norm(), 1e-4) << "row " << i;
+  }
 }
 
 // A small map (1,000 points on a 10 m sphere about the operator: far from every wall, so

@@ -271,13 +271,14 @@ TEST(TeleportMeasured, TheScriptedAimHoldSqueezeJumpsOnceToTheAimedSpot) {
 }
 
 // The script with one change each: none of them jumps.
-synth::Sequence variant(double rate, synth::WristMotion aim_motion, std::int64_t fist_ms, double pitch_sign) {
+synth::Sequence variant(double rate, synth::WristMotion aim_motion, std::int64_t fist_ms, double pitch_sign,
+                        double below_head_m = 0.3) {
   synth::Sequence seq = synth::teleport_sequence(rate);
   seq.hands.clear();
   Pose rest;
   rest.position = Eigen::Vector3d(0.18, synth::kStandingEyeHeight - 0.38, -0.36);
   Pose aim;
-  aim.position = Eigen::Vector3d(0.15, synth::kStandingEyeHeight - 0.3, -0.4);
+  aim.position = Eigen::Vector3d(0.15, synth::kStandingEyeHeight - below_head_m, -0.4);
   aim.orientation = (about(Eigen::Vector3d::UnitX(), pitch_sign * 17.0) * about(Eigen::Vector3d::UnitZ(), -80.0)).normalized();
   Pose turned = aim;
   turned.orientation = (about(Eigen::Vector3d::UnitY(), 40.0) * aim.orientation).normalized();
@@ -357,6 +358,27 @@ TEST(TeleportMeasured, AFifteenMetreTripByTeleportTakesAFractionOfTheFistStrokes
   ASSERT_GT(strokes4.seconds, 0.0);
   EXPECT_LT(hops.seconds, 0.5 * strokes4.seconds);
   EXPECT_LT(hops.held_s, strokes4.held_s);
+}
+
+// The arm held up to aim counts as raised (StepResult::arm_raised), though the view holds.
+TEST(TeleportMeasured, AnAimHeldUpCountsAsArmRaised) {
+  const GestureModel model = load_model(kAssets / "models/gesture-pose.json");
+  Pipeline pipeline(model, "gesture-pose.json", teleport_config(), Pose{}, test::corridor_map());
+  int marked = 0, marked_and_raised = 0, teleports = 0;
+  synth::render_sequence(variant(90.0, synth::WristMotion::Hold, 250, -1.0, 0.1), synth::TrackerNoise{}, 1,
+                         [&](const CaptureRow& row, std::optional<synth::Family>) {
+                           if (row.frame.hand != Hand::Right) return;
+                           const StepResult& r = pipeline.step(row.frame, row.head ? &*row.head : nullptr);
+                           if (r.teleport_marker && r.mode == Mode::Fixed) {
+                             ++marked;
+                             marked_and_raised += r.arm_raised ? 1 : 0;
+                           }
+                           teleports += r.teleported ? 1 : 0;
+                         });
+  EXPECT_EQ(teleports, 1);
+  EXPECT_GT(marked, 40);
+  // Not those between the point and the squeeze, nor the blink before the jump: the filter is in no mode there.
+  EXPECT_GT(marked_and_raised, marked * 3 / 4);
 }
 
 // 20 two-minute sessions per rate (80 min in all) unless

@@ -333,14 +333,16 @@ void Pipeline::drive(Hand hand, const HandFrame* frame, const Pose* head_in, std
   // Teleport: aiming rides on pointing; armed, squeezing and blinking hold the view.
   const bool gated = evidence.gated;
   std::optional<Eigen::Vector3d> jump_to;
+  bool aiming_held = false;  // the teleport holds the view while the hand still holds its gesture
   result_.teleport_marker.reset();
   result_.teleported = false;
   result_.fade = 0.0;
   if (params_.teleport.enabled && map_) {
-    if (gap) teleport_.reset();
+    if (gap || handed_over) teleport_.reset();  // an aim is the hand's that made it
     const std::optional<Ray> ray = frame != nullptr ? pointing_ray(*frame) : std::nullopt;
     const TeleportEvidence aim{commanded, gated, wrist ? &*wrist : nullptr, ray ? &*ray : nullptr, &result_.view, t_ns};
     const TeleportOutput& teleport = teleport_.update(*map_, aim);
+    aiming_held = teleport.holds_view && requested != Mode::Fixed;
     if (teleport.holds_view) commanded = Mode::Fixed;
     if (teleport.committed) home_gesture_.reset();  // the squeeze is no first half of a home
     result_.teleport_marker = teleport.marker;
@@ -444,7 +446,8 @@ void Pipeline::drive(Hand hand, const HandFrame* frame, const Pose* head_in, std
   result_.angular_speed_dps = shown.angular_speed_dps;
   result_.vignette = std::max(shown.vignette, result_.fade * params_.teleport.fade_vignette);
   result_.comfort_limited = shown.limited;
-  result_.arm_raised = result_.mode != Mode::Fixed && head && wrist &&
+  // An armed aim or a squeeze holds the arm up as a motion does, though the view holds.
+  result_.arm_raised = (result_.mode != Mode::Fixed || aiming_held) && head && wrist &&
                        wrist->position.y() > head->position.y() - kArmRaisedBelowHeadM;
 }
 

@@ -170,8 +170,9 @@ struct StepResult {
   // Ground following (locomotion.ground): a floor was found under the eye and
   // the eye's height followed it this frame (false: off, or held over a gap).
   bool ground_followed = false;
-  // A mode is engaged and the locomotion wrist is higher than the head minus
-  // kArmRaisedBelowHeadM (the "gorilla arm" measure); false without a head pose.
+  // A mode is engaged (or the hand holds a teleport's aim or squeeze) and the
+  // locomotion wrist is higher than the head minus kArmRaisedBelowHeadM (the
+  // "gorilla arm" measure); false without a head pose.
   bool arm_raised = false;
   std::array<HandStep, 2> hands{};         // indexed by Hand
 };

@@ -386,7 +386,12 @@ TEST(TeleportMeasured, AnAimHeldUpCountsAsArmRaised) {
 // figure comes from a longer run of this same test.
 std::uint64_t sessions_per_rate() {
   const char* value = std::getenv("HANDLOCO_TELEPORT_SESSIONS_PER_RATE");
-  return value != nullptr ? std::max<std::uint64_t>(1, std::strtoull(value, nullptr, 10)) : 20;
+  if (value != nullptr) return std::max<std::uint64_t>(1, std::strtoull(value, nullptr, 10));
+#if defined(__SANITIZE_ADDRESS__)  // GCC's, which the asan preset builds with
+  return 5;  // the sanitizer's run checks memory, not the rate (86 s for 20 under ASan on 2 cores)
+#else
+  return 20;
+#endif
 }
 
 TEST(TeleportMeasured, NeverJumpsOnTheSynthesizersRandomSessionsOverAFloor) {
@@ -408,7 +413,7 @@ TEST(TeleportMeasured, NeverJumpsOnTheSynthesizersRandomSessionsOverAFloor) {
       total.seconds += s.seconds;
     }
   }
-  EXPECT_GT(total.fist_onsets, 300);
+  EXPECT_GT(total.fist_onsets, 60 * sessions_per_rate());
   std::printf("random sessions over a floor: %.2f h, %d fist onsets, %d aims armed, %d teleports (%.1f s)\n",
               total.seconds / 3600.0, total.fist_onsets, total.arms, total.teleports,
               std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count());

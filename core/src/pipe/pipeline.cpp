@@ -150,6 +150,56 @@ void Pipeline::pick_orbit_target(const HandFrame* frame, Mode requested, bool ga
                               params_.orbit);
 }
 
+Pipeline::TeleportStep Pipeline::aim_teleport(const HandFrame* frame, const Pose* wrist, Mode commanded, bool gated,
+                                              bool drop_aim, std::int64_t t_ns) {
+  TeleportStep step;
+  result_.teleport_marker.reset();
+  result_.teleported = false;
+  result_.fade = 0.0;
+  if (!params_.teleport.enabled || !map_) return step;
+  if (drop_aim) teleport_.reset();  // a tracking gap, or another hand: an aim is the hand's that made it
+  const std::optional<Ray> ray = frame != nullptr ? pointing_ray(*frame) : std::nullopt;
+  const TeleportOutput& out =
+      teleport_.update(*map_, TeleportEvidence{commanded, gated, wrist, ray ? &*ray : nullptr, &result_.view, t_ns});
+  if (out.committed) home_gesture_.reset();  // the squeeze is no first half of a home
+  result_.teleport_marker = out.marker;
+  result_.fade = out.fade;
+  step.holds_view = out.holds_view;
+  step.jump_to = out.jump_to;
+  return step;
+}
+
+void Pipeline::place_on_floor(const Pose& shown, const Pose* head, double dt_s,
+                              const std::optional<Eigen::Vector3d>& jump_to) {
+  // Both move what comfort shows and what locomotion continues from, as collision's pushes do.
+  const auto move_shown = [this](const Eigen::Vector3d& push) {
+    locomotion_.displace(push);
+    comfort_.displace(push);  // `shown` is comfort's output: now moved
+  };
+  result_.ground_followed = false;
+  const bool ground_on = params_.ground.enabled && map_;
+  if (ground_on) {
+    const GroundOutput& ground = ground_.update(*map_, shown, head, dt_s);
+    if (ground.lift_m != 0.0) move_shown(Eigen::Vector3d(0.0, ground.lift_m, 0.0));
+    result_.ground_followed = ground.on_floor;
+  }
+  if (!jump_to) return;
+  // The eye lands at the spot plus its standing height, or its height over the floor under it now.
+  const Eigen::Vector3d eye = eye_in_world(shown, head);
+  double above = params_.ground.eye_height_m;
+  if (ground_on) {
+    above = ground_.eye_above_feet(head);
+    ground_.land(jump_to->y());
+  } else {
+    const FloorSample under =
+        floor_below(*map_, eye.x(), eye.z(), eye.y(), eye.y() - map_->bounds().min.y() + 1.0, params_.floor);
+    if (under.kind == FloorKind::Floor) above = eye.y() - under.height;
+  }
+  move_shown(*jump_to + Eigen::Vector3d(0.0, above, 0.0) - eye);
+  if (collision_) collision_->reset();  // a jump, not a sweep through the map
+  result_.teleported = true;
+}
+
 void Pipeline::classify(const HandInput& input, Hand hand, std::int64_t t_ns) {
   HandStep& out = result_.hands[index_of(hand)];
   Channel& channel = channels_[index_of(hand)];
@@ -332,23 +382,9 @@ void Pipeline::drive(Hand hand, const HandFrame* frame, const Pose* head_in, std
 
   // Teleport: aiming rides on pointing; armed, squeezing and blinking hold the view.
   const bool gated = evidence.gated;
-  std::optional<Eigen::Vector3d> jump_to;
-  bool aiming_held = false;  // the teleport holds the view while the hand still holds its gesture
-  result_.teleport_marker.reset();
-  result_.teleported = false;
-  result_.fade = 0.0;
-  if (params_.teleport.enabled && map_) {
-    if (gap || handed_over) teleport_.reset();  // an aim is the hand's that made it
-    const std::optional<Ray> ray = frame != nullptr ? pointing_ray(*frame) : std::nullopt;
-    const TeleportEvidence aim{commanded, gated, wrist ? &*wrist : nullptr, ray ? &*ray : nullptr, &result_.view, t_ns};
-    const TeleportOutput& teleport = teleport_.update(*map_, aim);
-    aiming_held = teleport.holds_view && requested != Mode::Fixed;
-    if (teleport.holds_view) commanded = Mode::Fixed;
-    if (teleport.committed) home_gesture_.reset();  // the squeeze is no first half of a home
-    result_.teleport_marker = teleport.marker;
-    result_.fade = teleport.fade;
-    jump_to = teleport.jump_to;
-  }
+  const TeleportStep teleport = aim_teleport(frame, wrist ? &*wrist : nullptr, commanded, gated, gap || handed_over, t_ns);
+  const bool aiming_held = teleport.holds_view && requested != Mode::Fixed;  // the arm still holds its gesture
+  if (teleport.holds_view) commanded = Mode::Fixed;
 
   // Orbit: a new pointing engagement picks its target, and every rotation
   // onset of that engagement (a re-anchor too) pivots about it.
@@ -395,34 +431,8 @@ void Pipeline::drive(Hand hand, const HandFrame* frame, const Pose* head_in, std
   result_.mode = locomotion_.mode();
   result_.orbit_target = result_.mode == Mode::Rotation ? orbit_target_ : std::nullopt;
   const ComfortOutput& shown = comfort_.update(*target, shown_mode, pivot, dt_s);
-  // Between comfort and collision: the floor moves the view only vertically,
-  // and the walls still stop it.
-  const auto move_shown = [this](const Eigen::Vector3d& push) {
-    locomotion_.displace(push);
-    comfort_.displace(push);  // `shown` is comfort's output: now moved
-  };
-  result_.ground_followed = false;
-  const bool ground_on = params_.ground.enabled && map_;
-  if (ground_on) {
-    const GroundOutput& ground = ground_.update(*map_, shown.view, head_or_null, dt_s);
-    if (ground.lift_m != 0.0) move_shown(Eigen::Vector3d(0.0, ground.lift_m, 0.0));
-    result_.ground_followed = ground.on_floor;
-  }
-  if (jump_to) {
-    const Eigen::Vector3d eye = eye_in_world(shown.view, head_or_null);
-    double above = params_.ground.eye_height_m;
-    if (ground_on) {
-      above = ground_.eye_above_feet(head_or_null);
-      ground_.land(jump_to->y());
-    } else {
-      const FloorSample under = floor_below(*map_, eye.x(), eye.z(), eye.y(), eye.y() - map_->bounds().min.y() + 1.0,
-                                            params_.floor);
-      if (under.kind == FloorKind::Floor) above = eye.y() - under.height;
-    }
-    move_shown(*jump_to + Eigen::Vector3d(0.0, above, 0.0) - eye);
-    if (collision_) collision_->reset();  // a jump, not a sweep through the map
-    result_.teleported = true;
-  }
+  // Between comfort and collision: the floor and a teleport move the view, and the walls still stop it.
+  place_on_floor(shown.view, head_or_null, dt_s, teleport.jump_to);
   result_.collision_limited = false;
   result_.clearance_m.reset();  // a map taken away (set_map) leaves no stale clearance
   if (collision_) {

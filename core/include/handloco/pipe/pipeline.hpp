@@ -246,6 +246,15 @@ class Pipeline {
   void classify(const HandInput& input, Hand hand, std::int64_t t_ns);
   void drive(Hand hand, const HandFrame* frame, const Pose* head, std::int64_t t_ns, bool arbitrated);
   void pick_orbit_target(const HandFrame* frame, Mode requested, bool gated);
+  struct TeleportStep {
+    bool holds_view = false;                 // locomotion holds the view (armed, squeezing, blinking)
+    std::optional<Eigen::Vector3d> jump_to;  // world: the eye lands there this step
+  };
+  // The teleport's step (teleport.hpp; nothing without a map or with it off): its marker and fade into result_.
+  TeleportStep aim_teleport(const HandFrame* frame, const Pose* wrist, Mode commanded, bool gated, bool drop_aim,
+                            std::int64_t t_ns);
+  // Ground following's lift and a teleport's landing, on the view comfort shows.
+  void place_on_floor(const Pose& shown, const Pose* head, double dt_s, const std::optional<Eigen::Vector3d>& jump_to);
   std::optional<Hand> arbitrate(double dt_ms);
 
   GestureModel model_;

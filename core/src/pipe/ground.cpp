@@ -32,9 +32,7 @@ const GroundOutput& GroundFollower::update(const PointIndex& map, const Pose& vi
   const FloorSample floor =
       floor_below(map, eye.x(), eye.z(), *feet_ + params_.max_step_m, params_.max_step_m + params_.max_drop_m, floor_);
   out_.on_floor = floor.kind == FloorKind::Floor;
-  out_.floor_m.reset();
   if (out_.on_floor) {
-    out_.floor_m = floor.height;
     const double change = std::clamp(floor.height - *feet_, -params_.descend_rate_mps * dt_s, params_.rise_rate_mps * dt_s);
     *feet_ += change;
   }

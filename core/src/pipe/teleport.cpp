@@ -12,6 +12,11 @@ namespace {
 
 double elapsed_ms(std::int64_t from_ns, std::int64_t to_ns) { return static_cast<double>(to_ns - from_ns) * 1e-6; }
 
+// A tracking-space ray seen through the view (world-from-tracking).
+Ray in_world(const Ray& r, const Pose& view) {
+  return Ray{view.position + view.orientation * r.origin, (view.orientation * r.direction).normalized()};
+}
+
 }  // namespace
 
 void validate(const TeleportParams& p) {
@@ -78,8 +83,7 @@ bool Teleport::steady(const Pose& wrist, const Pose& reference, double max_turn_
 }
 
 std::optional<LandingSpot> Teleport::aim(const PointIndex& map, const Ray& r, const Pose& view) const {
-  const Ray world{view.position + view.orientation * r.origin, (view.orientation * r.direction).normalized()};
-  return landing_spot(map, world, params_.max_range_m, floor_);
+  return landing_spot(map, in_world(r, view), params_.max_range_m, floor_);
 }
 
 void Teleport::cancel() { phase_ = TeleportPhase::Idle; }
@@ -172,9 +176,7 @@ const TeleportOutput& Teleport::update(const PointIndex& map, const TeleportEvid
         if (kept) {
           const Ray carried{wrist_.position + wrist_.orientation * ray_in_wrist_.origin,
                             wrist_.orientation * ray_in_wrist_.direction};
-          const Ray world{armed_view_.position + armed_view_.orientation * carried.origin,
-                          (armed_view_.orientation * carried.direction).normalized()};
-          kept = ray_meets_floor(map, world, params_.max_range_m, floor_);
+          kept = ray_meets_floor(map, in_world(carried, armed_view_), params_.max_range_m, floor_);
         }
         if (!kept) {
           cancel();

@@ -46,7 +46,6 @@ void validate(const GroundParams& params);
 struct GroundOutput {
   double lift_m = 0.0;              // the vertical shift applied to the view this step
   bool on_floor = false;            // a floor was found under the eye
-  std::optional<double> floor_m;    // its height
   double feet_m = 0.0;              // the follower's feet height after this step
 };
 
@@ -62,8 +61,6 @@ class GroundFollower {
   void land(double height) { feet_ = height; }
   // The eye's standing height above the feet, crouch included, for the view `view`.
   double eye_above_feet(const Pose* head) const;
-  bool started() const { return feet_.has_value(); }
-  const GroundParams& params() const { return params_; }
 
  private:
   GroundParams params_;

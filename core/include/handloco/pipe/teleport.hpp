@@ -94,7 +94,6 @@ class Teleport {
   const TeleportOutput& update(const PointIndex& map, const TeleportEvidence& evidence);
   // A tracking gap: any aim is dropped (a blink under way completes).
   void reset();
-  const TeleportParams& params() const { return params_; }
 
  private:
   bool steady(const Pose& wrist, const Pose& reference, double max_turn_deg, double max_travel_m) const;

@@ -26,6 +26,7 @@ set(core_tests
   capture utf8_path environment layouts label_schedule model_file import_common import_mediapipe import_handywork  # hand, io, import
   locomotion pipeline replay_hook gesture_filter one_euro comfort collision home config cpu_kernels  # pipe
   floor ground teleport                                                                        # pipe: with a map
+  robot                                                                                        # robot: its file, home to it
   locomotion_properties plot trajectory_plot gesture_metrics metrics trainer                   # replay, learn
   operating_point calibration real_data_targets safeguards interlock                            # learn: eval's figures
   replay_metrics                                                                               # replay: summary.json

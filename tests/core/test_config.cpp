@@ -61,7 +61,8 @@ TEST(Config, PrintedDefaultsNameEveryParameter) {
   EXPECT_EQ(j["locomotion"]["home"],
             nlohmann::json::parse(R"({"enabled": true, "max_fist_ms": 400.0, "window_ms": 800.0,
                                       "max_wrist_travel_m": 0.03, "glide_ms": 1000.0,
-                                      "min_median_fist_probability": 0.9, "view": null})"));
+                                      "min_median_fist_probability": 0.9, "view": null,
+                                      "target": "view", "robot_behind_m": 1.5, "robot_above_m": 1.6})"));
   EXPECT_EQ(j["locomotion"]["collision"], nlohmann::json::parse(R"({"enabled": true, "radius_m": 0.25, "margin_m": 1.0})"));
   EXPECT_EQ(j["locomotion"]["speed_gain"].size(), 9u);
   // Teleport and ground following: off, as PipelineParams has them (config.cpp says why).
@@ -225,8 +226,8 @@ TEST(Config, EveryPrintedKeyIsReadAndChecked) {
   walk(defaults, {});
   // Every parameter and object printed today (the root counted): a key lost
   // from the printed file shows here; a new one updates these and docs/comfort.md.
-  EXPECT_EQ(leaves, 88u);
-  EXPECT_EQ(objects, 18u);
+  EXPECT_EQ(leaves, 100u);
+  EXPECT_EQ(objects, 20u);
 }
 
 TEST(Config, FormatAndSyntax) {

@@ -92,7 +92,7 @@ class Reader {
 
   void choice(const json& j, const Path& path, const config_keys::Choice& choice, PipelineParams& p) const {
     if (!j.is_string() || !choice.set(p, j.get<std::string>())) {
-      fail(path, "must be one of " + choice.choices + ", got " + j.dump());
+      fail(path, (choice.choices.starts_with('"') ? "must be one of " : "must be ") + choice.choices + ", got " + j.dump());
     }
   }
 

@@ -26,6 +26,27 @@ Choice choice(T& (*of)(PipelineParams&), std::string_view (*name)(T), std::optio
 
 using P = PipelineParams;
 
+// A ROS name (a frame or a topic): letters, digits, '_' and '/', not starting
+// with a digit; `optional` also takes "" (none).
+bool ros_name(std::string_view text, bool optional) {
+  if (text.empty()) return optional;
+  if (text.front() >= '0' && text.front() <= '9') return false;
+  return std::all_of(text.begin(), text.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '/';
+  });
+}
+
+Choice name_key(std::string& (*of)(P&), bool optional) {
+  return Choice{[of](P& p) { return of(p); },
+                [of, optional](P& p, std::string_view text) {
+                  if (!ros_name(text, optional)) return false;
+                  of(p) = std::string(text);
+                  return true;
+                },
+                optional ? "\"\" (none) or a ROS name (letters, digits, '_', '/'; not starting with a digit)"
+                         : "a ROS name (letters, digits, '_', '/'; not starting with a digit)"};
+}
+
 std::vector<Key> one_euro_keys(const std::string& which, double& (*min_cutoff)(P&), double& (*beta)(P&),
                                double& (*derivative_cutoff)(P&)) {
   return {{{"smoothing", which, "min_cutoff_hz"}, Number{min_cutoff, 0.0, 1000.0, true}},
@@ -151,6 +172,13 @@ std::vector<Key> make_keys() {
       {{"locomotion", "home", "min_median_fist_probability"},
        Number{[](P& p) -> double& { return p.home.min_median_fist_probability; }, 0.0, 1.0, true}},
       {{"locomotion", "home", "view"}, OptionalPose{[](P& p) -> std::optional<Pose>& { return p.home.view; }}},
+      {{"locomotion", "home", "target"},
+       choice<HomeTarget>([](P& p) -> HomeTarget& { return p.home.target; }, home_target_name, home_target_from_name,
+                          "\"view\", \"robot\"")},
+      {{"locomotion", "home", "robot_behind_m"},
+       Number{[](P& p) -> double& { return p.home.robot_behind_m; }, 0.0, 100.0}},
+      {{"locomotion", "home", "robot_above_m"},
+       Number{[](P& p) -> double& { return p.home.robot_above_m; }, 0.0, 100.0}},
 
       {{"locomotion", "floor", "patch_radius_m"},
        Number{[](P& p) -> double& { return p.floor.patch_radius_m; }, 0.0, 2.0, true}},
@@ -211,6 +239,20 @@ std::vector<Key> make_keys() {
        Number{[](P& p) -> double& { return p.comfort.vignette.start_angular_speed_dps; }, 0.0, kMaxDps}},
       {{"comfort", "vignette", "full_angular_speed_dps"},
        Number{[](P& p) -> double& { return p.comfort.vignette.full_angular_speed_dps; }, 0.0, kMaxDps, true}},
+  });
+  keys.insert(keys.end(), {
+      {{"map", "axes"}, choice<MapAxes>([](P& p) -> MapAxes& { return p.map_axes; }, map_axes_name,
+                                        map_axes_from_name, "\"y_up\", \"z_up\"")},
+      {{"robot", "map_frame"}, name_key([](P& p) -> std::string& { return p.robot.map_frame; }, false)},
+      {{"robot", "base_frame"}, name_key([](P& p) -> std::string& { return p.robot.base_frame; }, false)},
+      {{"robot", "tool_frame"}, name_key([](P& p) -> std::string& { return p.robot.tool_frame; }, true)},
+      {{"robot", "stale_ms"}, Number{[](P& p) -> double& { return p.robot.stale_ms; }, 0.0, kMaxMs, true}},
+      {{"robot", "footprint_length_m"},
+       Number{[](P& p) -> double& { return p.robot.footprint_length_m; }, 0.0, 100.0, true}},
+      {{"robot", "footprint_width_m"},
+       Number{[](P& p) -> double& { return p.robot.footprint_width_m; }, 0.0, 100.0, true}},
+      {{"robot", "view_frame"}, name_key([](P& p) -> std::string& { return p.robot.view_frame; }, false)},
+      {{"robot", "view_topic"}, name_key([](P& p) -> std::string& { return p.robot.view_topic; }, false)},
   });
   return keys;
 }

@@ -35,6 +35,49 @@ void validate(const HomeParams& params) {
   if (!(positive(params.min_median_fist_probability) && params.min_median_fist_probability <= 1.0)) {
     throw std::invalid_argument("home: min_median_fist_probability must be in (0, 1]");
   }
+  const auto non_negative = [](double x) { return std::isfinite(x) && x >= 0.0; };
+  if (!non_negative(params.robot_behind_m) || !non_negative(params.robot_above_m)) {
+    throw std::invalid_argument("home: robot_behind_m and robot_above_m must be >= 0");
+  }
+}
+
+std::string_view home_target_name(HomeTarget target) { return target == HomeTarget::Robot ? "robot" : "view"; }
+
+std::optional<HomeTarget> home_target_from_name(std::string_view name) {
+  if (name == "view") return HomeTarget::View;
+  if (name == "robot") return HomeTarget::Robot;
+  return std::nullopt;
+}
+
+namespace {
+
+// `v` laid flat (y = 0) and of unit length; nullopt when it is (nearly) vertical.
+std::optional<Eigen::Vector3d> flat(Eigen::Vector3d v) {
+  v.y() = 0.0;
+  const double length = v.norm();
+  if (!(length > 1e-6)) return std::nullopt;
+  return v / length;
+}
+
+}  // namespace
+
+std::optional<Pose> view_behind_robot(const Pose& robot_base, const Pose* head, const HomeParams& params) {
+  Eigen::Vector3d heading = robot_base.orientation * Eigen::Vector3d::UnitX();
+  const std::optional<Eigen::Vector3d> forward = flat(heading);
+  if (!forward) return std::nullopt;
+  const Eigen::Vector3d eye =
+      robot_base.position - params.robot_behind_m * *forward + params.robot_above_m * Eigen::Vector3d::UnitY();
+  // The head's own gaze, laid flat, is turned onto the heading; a head looking
+  // straight down or up keeps its tracking space's −Z as its gaze.
+  const Eigen::Vector3d gaze = head ? flat(head->orientation * -Eigen::Vector3d::UnitZ()).value_or(-Eigen::Vector3d::UnitZ())
+                                    : -Eigen::Vector3d::UnitZ();
+  const double yaw = std::atan2(gaze.z() * forward->x() - gaze.x() * forward->z(),  // about +Y, gaze -> forward
+                                gaze.x() * forward->x() + gaze.z() * forward->z());
+  Pose view;
+  view.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitY()));
+  const Eigen::Vector3d head_position = head ? head->position : Eigen::Vector3d::Zero();
+  view.position = eye - view.orientation * head_position;
+  return view;
 }
 
 HomeGesture::HomeGesture(HomeParams params) : params_(params) { validate(params_); }

@@ -73,6 +73,7 @@ void validate(const PipelineParams& params) {
   validate(params.floor);
   validate(params.teleport);
   validate(params.ground);
+  validate(params.robot);
   using param_checks::positive;
   for (const OneEuroParams& p : {params.smoothing.position, params.smoothing.orientation}) {
     if (!positive(p.min_cutoff_hz) || !positive(p.derivative_cutoff_hz) || !(std::isfinite(p.beta) && p.beta >= 0.0)) {
@@ -148,6 +149,15 @@ void Pipeline::pick_orbit_target(const HandFrame* frame, Mode requested, bool ga
   const Pose& v = result_.view;
   orbit_target_ = pick_target(*map_, Ray{v.position + v.orientation * ray->origin, v.orientation * ray->direction},
                               params_.orbit);
+}
+
+std::optional<Pose> Pipeline::home_target(const Pose* head) const {
+  if (params_.home.target == HomeTarget::View) return home_view_;
+  if (!result_.robot) return std::nullopt;
+  // The pose as known now, stale or not: the operator asked for where the robot was last seen.
+  const std::optional<Pose> behind = view_behind_robot(result_.robot->pose.base, head, params_.home);
+  if (!behind) return std::nullopt;
+  return checked_view(*behind);  // normalised as the pipe shows a view, so the glide ends on it bit for bit
 }
 
 Pipeline::TeleportStep Pipeline::aim_teleport(const HandFrame* frame, const Pose* wrist, Mode commanded, bool gated,
@@ -288,6 +298,7 @@ const StepResult& Pipeline::step(const HandFrame& frame, const Pose* head) {
   (frame.hand == Hand::Left ? input.left : input.right).frame = &frame;
   input.head = head;
   const std::int64_t t_ns = frame.t_ns;
+  result_.robot.reset();
   classify(frame.hand == Hand::Left ? input.left : input.right, frame.hand, t_ns);
   drive(frame.hand, &frame, head, t_ns, false);
   return result_;
@@ -308,6 +319,11 @@ const StepResult& Pipeline::step(const StepInput& input) {
   std::int64_t t_ns = std::numeric_limits<std::int64_t>::min();
   for (const HandInput* h : {&input.left, &input.right}) {
     if (h->frame != nullptr) t_ns = std::max(t_ns, h->frame->t_ns);
+  }
+  if (input.robot != nullptr) {
+    result_.robot = *input.robot;
+  } else {
+    result_.robot.reset();
   }
   const HandChoice choice = params_.hand;
   for (Hand hand : {Hand::Left, Hand::Right}) {
@@ -371,11 +387,17 @@ void Pipeline::drive(Hand hand, const HandFrame* frame, const Pose* head_in, std
   // the hand's gestures wait until it is there.
   if (gap) home_gesture_.reset();
   result_.homed = false;
+  result_.home_missed_robot = false;
   const HomeEvidence evidence{requested, h.decision.state == FilterState::Gated, h.probabilities[0],
                               wrist ? &wrist->position : nullptr, t_ns};
   if (!glide_.active() && drives && home_gesture_.update(evidence)) {
-    result_.homed = true;
-    glide_.start(result_.view, home_view_, head ? &head->position : nullptr, params_.home, params_.comfort);
+    const std::optional<Pose> target = home_target(head_or_null);
+    if (target) {
+      result_.homed = true;
+      glide_.start(result_.view, *target, head ? &head->position : nullptr, params_.home, params_.comfort);
+    } else {
+      result_.home_missed_robot = true;
+    }
   }
   result_.homing = glide_.active();
   Mode commanded = result_.homing ? Mode::Fixed : requested;

@@ -13,11 +13,34 @@ void append_number(std::string& line, T value) {
   line.append(buffer, error == std::errc{} ? end : buffer);
 }
 
+void append_pose(std::string& line, const Pose* pose) {
+  for (int i = 0; i < 7; ++i) {
+    line += ',';
+    if (!pose) continue;
+    const double x = i < 3 ? pose->position[i] : pose->orientation.coeffs()[i - 3];  // coeffs: x y z w
+    append_number(line, x);
+  }
+}
+
+void append_robot(std::string& line, const std::optional<RobotObservation>& robot) {
+  line += ',';
+  if (robot) append_number(line, robot->pose.stamp_ns);
+  line += ',';
+  if (robot) append_number(line, robot->age_s);
+  line += ',';
+  if (robot) line += robot->stale ? '1' : '0';
+  append_pose(line, robot ? &robot->pose.base : nullptr);
+  append_pose(line, robot && robot->pose.tool ? &*robot->pose.tool : nullptr);
+}
+
 }  // namespace
 
-TrajectoryWriter::TrajectoryWriter(const std::filesystem::path& path, std::vector<std::string> class_names)
-    : file_(path), class_names_(std::move(class_names)) {
-  file_.stream() << kTrajectoryHeader << '\n';
+TrajectoryWriter::TrajectoryWriter(const std::filesystem::path& path, std::vector<std::string> class_names,
+                                   bool with_robot)
+    : file_(path), class_names_(std::move(class_names)), with_robot_(with_robot) {
+  file_.stream() << kTrajectoryHeader;
+  if (with_robot_) file_.stream() << ',' << kTrajectoryRobotColumns;
+  file_.stream() << '\n';
   line_.reserve(256);
 }
 
@@ -48,6 +71,7 @@ void TrajectoryWriter::write(std::int64_t t_ns, Hand hand, const StepResult& ste
   }
   line_ += step.teleported ? ",1" : ",0";
   line_ += step.ground_followed ? ",1" : ",0";
+  if (with_robot_) append_robot(line_, step.robot);
   line_ += '\n';
   file_.stream() << line_;
 }

@@ -28,12 +28,20 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <string_view>
 
 #include "handloco/hand/hand_frame.hpp"
 #include "handloco/pipe/comfort.hpp"
 #include "handloco/pipe/locomotion.hpp"
 
 namespace handloco {
+
+// Where the home gesture takes the view: home (the start view, or
+// locomotion.home.view), or behind and above the robot looking along its
+// heading (robot_link.hpp gives the robot; without one the gesture moves nothing).
+enum class HomeTarget : std::uint8_t { View, Robot };
+std::string_view home_target_name(HomeTarget target);  // "view", "robot"
+std::optional<HomeTarget> home_target_from_name(std::string_view name);
 
 struct HomeParams {
   bool enabled = false;              // config: locomotion.home (default_config() turns it on)
@@ -50,7 +58,18 @@ struct HomeParams {
   // Where home is (world-from-tracking, as the start view); nullopt: the
   // start view. Config: locomotion.home.view {position, orientation}.
   std::optional<Pose> view;
+  HomeTarget target = HomeTarget::View;  // config: locomotion.home.target
+  // With target robot: the eye ends this far behind the robot's base along its
+  // heading and this high above it (docs/robot.md, "Home to the robot").
+  double robot_behind_m = 1.5;  // >= 0
+  double robot_above_m = 1.6;   // >= 0
 };
+
+// The view that puts the eye robot_behind_m behind and robot_above_m above the
+// robot's base, looking along its heading, level: world-from-tracking, for a
+// head at `head` in tracking space (null: the view's origin looks along −Z).
+// nullopt when the base has no heading (its +X straight up or down).
+std::optional<Pose> view_behind_robot(const Pose& robot_base, const Pose* head, const HomeParams& params);
 
 // Throws std::invalid_argument for a duration or travel <= 0 or non-finite.
 void validate(const HomeParams& params);

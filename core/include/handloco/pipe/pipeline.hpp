@@ -54,6 +54,7 @@
 #include "handloco/pipe/one_euro.hpp"
 #include "handloco/pipe/orbit.hpp"
 #include "handloco/pipe/teleport.hpp"
+#include "handloco/robot/robot_pose.hpp"
 
 namespace handloco {
 
@@ -114,6 +115,10 @@ struct PipelineParams {
   TeleportParams teleport{};        // config: locomotion.teleport; off (needs a map)
   GroundParams ground{};            // config: locomotion.ground; off (needs a map)
   TimingParams timing{};
+  // config: robot.*: the robot source's frames, staleness, footprint and the published view (docs/robot.md)
+  RobotParams robot{};
+  // config: map.axes: how the map's frame (the cloud's, the robot's) sits in the world (robot_pose.hpp)
+  MapAxes map_axes = MapAxes::YUp;
   HandChoice hand = Hand::Right;    // for the two-hand step()
   double handover_ms = 1000.0;      // >= 0: with `either`, how long a released hand still holds
   // Treat a wrist whose position or orientation is valid but not TRACKED (the
@@ -162,6 +167,11 @@ struct StepResult {
   std::optional<Eigen::Vector3d> orbit_target;
   bool homed = false;                      // the home gesture fired on this frame (the view glides home)
   bool homing = false;                     // the view is gliding home (gestures wait)
+  // locomotion.home.target = robot: the gesture fired with no robot known (or
+  // one without a heading), so the view stayed where it was.
+  bool home_missed_robot = false;
+  // The robot as this step was told it (StepInput::robot), world frame; nullopt: none.
+  std::optional<RobotObservation> robot;
   // Teleport (locomotion.teleport): the armed landing spot (world), shown
   // until the jump; the jump's frame; the blink's darkness (0..1).
   std::optional<Eigen::Vector3d> teleport_marker;
@@ -192,6 +202,9 @@ struct StepInput {
   HandInput left;
   HandInput right;
   const Pose* head = nullptr;  // head (view) pose in TRACKING space; null: unknown
+  // The robot on this frame (world; robot_link.hpp), null: none. Home to the
+  // robot reads it; the result carries it for the outputs and the renderer.
+  const RobotObservation* robot = nullptr;
 };
 
 class Pipeline {
@@ -256,6 +269,8 @@ class Pipeline {
   // Ground following's lift and a teleport's landing, on the view comfort shows.
   void place_on_floor(const Pose& shown, const Pose* head, double dt_s, const std::optional<Eigen::Vector3d>& jump_to);
   std::optional<Hand> arbitrate(double dt_ms);
+  // Where the home gesture glides to: home, or behind the robot (nullopt: no robot known, or no heading).
+  std::optional<Pose> home_target(const Pose* head) const;
 
   GestureModel model_;
   GestureClasses classes_;

@@ -15,6 +15,7 @@
 
 #include "handloco/hand/hand_frame.hpp"
 #include "handloco/pipe/pipeline.hpp"
+#include "handloco/robot/robot_link.hpp"
 
 namespace handloco {
 
@@ -53,6 +54,10 @@ struct ReplayOptions {
   // Step the capture at its own pace (each frame at its recorded time after the first),
   // for a replay that follows something outside it in real time (a live map).
   bool realtime = false;
+  // Optional: the robot (--robot): each step observes it at the step's time since the
+  // capture's first step, gets it as StepInput::robot and sends its view back
+  // (RobotLink::publish_view); trajectory.csv gains the robot columns, summary.json `robot`.
+  std::shared_ptr<RobotLink> robot;
 };
 
 // Runs every step through the pipe. Throws InputError for a bad capture

@@ -35,3 +35,8 @@ if(HANDLOCO_WITH_XR)
       VERBATIM)
   endif()
 endif()
+# `--robot ros` (ROS 1 tf2: ros/) where Debian's ROS is found (HANDLOCO_WITH_ROS); elsewhere a clear refusal.
+if(TARGET handloco_ros)
+  target_link_libraries(handloco PRIVATE handloco_ros)
+  target_compile_definitions(handloco PRIVATE HANDLOCO_HAVE_ROS=1)
+endif()

@@ -18,6 +18,7 @@
 #include "handloco/replay/replay.hpp"
 #include "handloco/replay/trajectory_plot.hpp"
 #include "path_option.hpp"
+#include "robot_source.hpp"
 #ifdef HANDLOCO_HAS_RENDER
 #include "collision_map.hpp"
 #include "replay_render.hpp"
@@ -62,6 +63,7 @@ struct ReplayFlags {
   bool realtime = false;
   bool watch = false;
   std::filesystem::path cloud;  // empty: no collision map
+  std::string robot;            // empty: none; "ros" or a robot trajectory file
 #ifdef HANDLOCO_HAS_RENDER
   ReplayRenderFlags render;
 #endif
@@ -146,6 +148,7 @@ void add_replay_command(CLI::App& app, Action& action) {
                                 "plus locomotion.collision.margin_m (off with locomotion.collision.enabled false); "
                                 "with --render also the scene drawn")
                     ->option_text("FILE (default: no collision; --render draws assets/scenes/warehouse.ply)");
+  cmd->add_option("--robot", flags->robot, kRobotOptionHelp)->type_name("ros|FILE");
   cmd->add_flag("--realtime", flags->realtime,
                 "step the capture at its own pace (each frame at its recorded time), e.g. with --watch to "
                 "follow a map that a robot is building");
@@ -191,6 +194,11 @@ void add_replay_command(CLI::App& app, Action& action) {
       if (flags->no_smoothing) o.pipeline.smoothing.enabled = false;
       if (flags->no_comfort) o.pipeline.comfort.enabled = false;
       o.realtime = flags->realtime;
+      if (!flags->robot.empty()) o.robot = open_robot_source(flags->robot, o.pipeline);
+#ifdef HANDLOCO_HAS_RENDER
+      flags->render.robot = o.pipeline.robot;
+      flags->render.axes = o.pipeline.map_axes;
+#endif
 
       const GestureModel model = load_model(o.model);
 #ifdef HANDLOCO_HAS_RENDER
@@ -205,7 +213,7 @@ void add_replay_command(CLI::App& app, Action& action) {
       // renderer lets it go once uploaded, and without --render it goes with this block.
       std::shared_ptr<const render::PointCloud> map_for_render;
       if (!flags->cloud.empty() && !watched_dir) {
-        auto map_cloud = std::make_shared<const render::PointCloud>(render::load_point_cloud(flags->cloud));
+        auto map_cloud = std::make_shared<const render::PointCloud>(render::load_point_cloud(flags->cloud, {0.0f, o.pipeline.map_axes}));
         const CollisionMap map = index_collision_map(*map_cloud, flags->cloud);
         if (!flags->render.dir.empty()) map_for_render = std::move(map_cloud);
         o.collision_map = map.index;
@@ -219,7 +227,7 @@ void add_replay_command(CLI::App& app, Action& action) {
       }
       std::optional<vulkan::LiveMap> live;
       if (flags->watch) {
-        live.emplace(vulkan::LiveMapOptions{flags->cloud, flags->render.voxel, o.pipeline.collision.enabled},
+        live.emplace(vulkan::LiveMapOptions{flags->cloud, flags->render.voxel, o.pipeline.collision.enabled, o.pipeline.map_axes},
                      render ? &render->renderer() : nullptr);
         o.before_step = [&live](Pipeline& pipeline) { live->swap_into(pipeline); };
       }
@@ -244,6 +252,12 @@ void add_replay_command(CLI::App& app, Action& action) {
       if (o.pipeline.ground.enabled && o.collision_map) {
         std::cout << "replay: ground: " << summary["ground_followed_frames"].get<std::size_t>() << " of "
                   << summary["frames"].get<std::size_t>() << " frames followed the floor\n";
+      }
+      if (o.robot) {
+        const nlohmann::json& robot = summary["robot"];
+        std::cout << "replay: robot (" << robot["source"].get<std::string>() << "): "
+                  << robot["frames_with_pose"].get<std::int64_t>() << " of " << robot["frames"].get<std::int64_t>()
+                  << " frames with a pose, " << robot["stale_frames"].get<std::int64_t>() << " stale\n";
       }
       if (o.collision_map && o.pipeline.collision.enabled) {
         std::cout << "replay: collision: " << summary["collision_limited_frames"].get<std::size_t>()

@@ -11,6 +11,7 @@
 #include "handloco/pipe/model_file.hpp"
 #include "handloco/xr/xr_app.hpp"
 #include "path_option.hpp"
+#include "robot_source.hpp"
 
 namespace handloco::app {
 
@@ -71,17 +72,19 @@ void add_xr_command(CLI::App& app, Action& action) {
                 "(locomotion.teleport; needs --cloud)");
   cmd->add_flag("--ground", aids->second,
                 "ground following: the eye a standing height above the map's floor (locomotion.ground; needs --cloud)");
+  auto robot = std::make_shared<std::string>();
+  cmd->add_option("--robot", *robot, kRobotOptionHelp)->type_name("ros|FILE");
   auto no_edl = std::make_shared<bool>(false);
   cmd->add_flag("--no-edl", *no_edl, "no eye-dome lighting");
   cmd->add_flag("--vk-validation", options->vk_validation,
                 "VK_LAYER_KHRONOS_validation on (Debian: vulkan-validationlayers); any message makes the exit code 1");
-  cmd->callback([&action, options, config, no_edl, label_hand, cloud, aids] {
+  cmd->callback([&action, options, config, no_edl, label_hand, cloud, aids, robot] {
     const bool map_given = cloud->count() > 0 && !options->cloud.empty();  // --cloud "": an empty world
     const std::filesystem::path map = options->cloud;
     options->edl = !*no_edl;
     options->label_hand = *label_hand == "left" ? Hand::Left : Hand::Right;
     if (options->headless && !options->watch) options->cloud.clear();  // nothing is drawn (a watch still collides)
-    action = [options, config, map_given, map, aids] {
+    action = [options, config, map_given, map, aids, robot] {
       options->pipeline = config->empty() ? default_config() : load_config(*config);
       if (aids->first) options->pipeline.teleport.enabled = true;
       if (aids->second) options->pipeline.ground.enabled = true;
@@ -90,12 +93,13 @@ void add_xr_command(CLI::App& app, Action& action) {
         if (on && !map_given) std::cerr << "xr: " << what << " needs a map (--cloud); without one it does nothing\n";
       }
       const GestureModel model = load_model(options->model);
+      if (!robot->empty()) options->robot = open_robot_source(*robot, options->pipeline);
       // A watched directory has no map yet: the watch brings each one (handloco/vulkan/live_map.hpp).
       const bool watched_dir = watched_directory(map, options->watch);
       std::shared_ptr<const render::PointCloud> map_cloud;
       if (map_given && !watched_dir) {
         // Read once: the collision index and, with graphics, the eye renderer share it.
-        map_cloud = std::make_shared<const render::PointCloud>(render::load_point_cloud(map));
+        map_cloud = std::make_shared<const render::PointCloud>(render::load_point_cloud(map, {0.0f, options->pipeline.map_axes}));
         const CollisionMap collision = index_collision_map(*map_cloud, map);
         options->collision_map = collision.index;
         std::cout << "xr: " << describe(collision, map, options->pipeline.collision.enabled) << '\n';
@@ -119,6 +123,10 @@ void add_xr_command(CLI::App& app, Action& action) {
         for (double ms : result.swap_frame_ms) std::cout << ' ' << ms;
         std::cout << " ms), median after the last swap " << result.median_after_swap_ms << " ms, worst while a map "
                   << "loaded " << result.worst_loading_frame_ms << " ms\n";
+      }
+      if (options->robot) {
+        std::cout << "xr: robot (" << options->robot->name() << "); frame work median " << result.median_frame_ms
+                  << " ms, worst " << result.worst_frame_ms << " ms\n";
       }
       if (result.interrupted) std::cout << "xr: interrupted (Ctrl-C, SIGTERM); every frame up to it is kept\n";
       if (result.session_lost) {

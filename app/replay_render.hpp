@@ -35,6 +35,8 @@ struct ReplayRenderFlags {
   bool watched_dir = false;  // --watch on a directory: start empty, the watch brings the maps
   float voxel = 0.0f;
   std::filesystem::path video;
+  RobotParams robot;  // how --robot's robot is drawn (the config's robot.*)
+  MapAxes axes = MapAxes::YUp;  // the config's map.axes: how the cloud's frame sits in the world
 };
 
 // "WxH" with 16 <= W, H <= 8192: an empty string when fine, else what is wrong.
@@ -126,6 +128,7 @@ class ReplayRender {
     vulkan::ReplayFrameOptions options;
     options.dir = f.dir;
     options.every = f.every;
+    options.robot = f.robot;
     parse_replay_size(f.size, &options.width, &options.height);
     const std::shared_ptr<const render::PointCloud> cloud = drawn_cloud(f, std::move(loaded));
     std::error_code error;
@@ -142,7 +145,7 @@ class ReplayRender {
   static std::shared_ptr<const render::PointCloud> drawn_cloud(const ReplayRenderFlags& f,
                                                                std::shared_ptr<const render::PointCloud> loaded) {
     if (f.watched_dir) return std::make_shared<const render::PointCloud>();
-    if (!loaded) return std::make_shared<const render::PointCloud>(render::load_point_cloud(f.cloud, {f.voxel}));
+    if (!loaded) return std::make_shared<const render::PointCloud>(render::load_point_cloud(f.cloud, {f.voxel, f.axes}));
     return render::voxel_downsampled(std::move(loaded), f.voxel);
   }
 

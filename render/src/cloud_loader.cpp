@@ -10,6 +10,18 @@
 
 namespace handloco::render {
 
+void turn_to_world(PointCloud& cloud, MapAxes axes) {
+  if (axes == MapAxes::YUp) return;
+  const Eigen::Matrix3f r = world_from_map(axes).orientation.toRotationMatrix().cast<float>();
+  for (CloudVertex& v : cloud.vertices) {
+    const Eigen::Vector3f p = r * Eigen::Vector3f(v.x, v.y, v.z);
+    v.x = p.x();
+    v.y = p.y();
+    v.z = p.z();
+  }
+  for (Eigen::Vector3f& n : cloud.normals) n = r * n;
+}
+
 PointCloud load_point_cloud(const std::filesystem::path& path, const CloudLoadOptions& options, CloudLoadReport* report) {
   std::string head;
   {
@@ -25,6 +37,7 @@ PointCloud load_point_cloud(const std::filesystem::path& path, const CloudLoadOp
     throw InputError(path.string(), 0, "neither PLY (first line 'ply') nor PCD ('# .PCD', VERSION or FIELDS): starts with " +
                                            quote_word(head.substr(0, 16)));
   }
+  turn_to_world(cloud, options.axes);
   if (options.voxel_size > 0.0f) cloud = voxel_downsample(cloud, options.voxel_size);
   return cloud;
 }

@@ -112,7 +112,7 @@ void CloudWatch::load(const Seen& seen) {
   map.file = seen.file;
   try {
     const auto start = std::chrono::steady_clock::now();
-    map.cloud = load_point_cloud(seen.file, CloudLoadOptions{options_.voxel_size});
+    map.cloud = load_point_cloud(seen.file, CloudLoadOptions{options_.voxel_size, options_.axes});
     if (map.cloud.empty()) throw InputError(seen.file.string(), 0, "the map has no points");
     map.load_ms = ms_since(start);
     if (options_.prepare) {

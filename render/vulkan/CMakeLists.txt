@@ -35,6 +35,7 @@ add_library(handloco_vulkan
   src/hand_overlay.cpp
   src/target_marker.cpp
   src/landing_marker.cpp
+  src/robot_marker.cpp
   src/live_map.cpp
   src/text_dots.cpp
   src/replay_frames.cpp

@@ -36,6 +36,7 @@
 #include "handloco/io/input_error.hpp"
 #include "handloco/replay/replay_metrics.hpp"
 #include "handloco/replay/trajectory_writer.hpp"
+#include "handloco/robot/robot_usage.hpp"
 #include "handloco/vulkan/live_map.hpp"
 #include "xr_check.hpp"
 #include "xr_clock.hpp"
@@ -217,7 +218,10 @@ XrAppResult run_xr_app(const GestureModel& model, const XrAppOptions& options,
   std::error_code error;
   std::filesystem::create_directories(options.out_dir, error);
   if (error) throw InputError(options.out_dir.string(), 0, "cannot create output directory: " + error.message());
-  TrajectoryWriter trajectory(options.out_dir / "trajectory.csv", model.classes);
+  TrajectoryWriter trajectory(options.out_dir / "trajectory.csv", model.classes, options.robot != nullptr);
+  std::optional<RobotUsage> robot_usage;
+  if (options.robot) robot_usage.emplace(options.robot->name());
+  std::optional<XrTime> first_focused_time;  // the robot's clock starts at the first stepped frame
   // summary.json as replay's: live frames carry no labels, so the label-based keys are null.
   ReplayMetrics metrics(model.classes);
 
@@ -238,7 +242,7 @@ XrAppResult run_xr_app(const GestureModel& model, const XrAppOptions& options,
   // loaded already (the renderer's and the collision map), a directory starts empty.
   std::optional<vulkan::LiveMap> live;
   if (options.watch) {
-    live.emplace(vulkan::LiveMapOptions{options.cloud, options.voxel_m, options.pipeline.collision.enabled},
+    live.emplace(vulkan::LiveMapOptions{options.cloud, options.voxel_m, options.pipeline.collision.enabled, options.pipeline.map_axes},
                  graphics ? &graphics->renderer() : nullptr);
   }
   FrameTimes frame_times;
@@ -322,7 +326,21 @@ XrAppResult run_xr_app(const GestureModel& model, const XrAppOptions& options,
         input.left = {&rows[0].frame, system_gesture[0]};
         input.right = {&rows[1].frame, system_gesture[1]};
         input.head = head ? &*head : nullptr;
+        if (!first_focused_time) first_focused_time = time;
+        const std::int64_t session_ns = time - *first_focused_time;
+        std::optional<RobotObservation> robot;
+        if (options.robot) {
+          robot = options.robot->observe(session_ns);
+          if (const std::string message = options.robot->take_message(); !message.empty()) {
+            std::cerr << message << '\n';
+          }
+          if (robot) input.robot = &*robot;
+        }
         last_step = pipeline.step(input);
+        if (options.robot) {
+          options.robot->publish_view(session_ns, last_step.view, input.head);
+          robot_usage->add(last_step);
+        }
         trajectory.write(time, last_step.hand, last_step);
         metrics.add(time, last_step, std::nullopt);
         ++result.frames;
@@ -389,6 +407,8 @@ XrAppResult run_xr_app(const GestureModel& model, const XrAppOptions& options,
   summary["interrupted"] = result.interrupted;
   summary["session_lost"] = result.session_lost;
   summary["frame_source"] = result.frame_source;
+  if (robot_usage) summary["robot"] = robot_usage->summary();
+  summary["frame_work_ms"] = {{"median", result.median_frame_ms}, {"worst", result.worst_frame_ms}};
   write_file_atomically(options.out_dir / "summary.json", summary.dump(2) + "\n");
   if (recording) recording->commit();
   return result;

@@ -15,6 +15,7 @@
 #include "handloco/vulkan/external_device.hpp"
 #include "handloco/vulkan/hand_overlay.hpp"
 #include "handloco/vulkan/landing_marker.hpp"
+#include "handloco/vulkan/robot_marker.hpp"
 #include "handloco/vulkan/target_marker.hpp"
 #include "handloco/vulkan/replay_frames.hpp"  // isometry
 #include "handloco/vulkan/text_dots.hpp"
@@ -102,7 +103,7 @@ EyeRenderer::EyeRenderer(const Instance& instance, const XrAppOptions& options,
   if (cloud) {
     renderer_->set_cloud(*render::voxel_downsampled(std::move(cloud), options.voxel_m));
   } else if (!options.cloud.empty() && !watched_dir) {
-    renderer_->set_cloud(render::load_point_cloud(options.cloud, {options.voxel_m}));
+    renderer_->set_cloud(render::load_point_cloud(options.cloud, {options.voxel_m, options.pipeline.map_axes}));
   }
 }
 
@@ -129,6 +130,7 @@ void EyeRenderer::render(EyeSwapchain& swapchain, XrSpace tracking, const Locate
   if (prompt != nullptr) desc.text = prompt_overlay(*prompt, eyes, world_from_tracking, desc.height);
   if (step.orbit_target) desc.marker = vulkan::make_target_marker(step.orbit_target->cast<float>());
   if (step.teleport_marker) desc.landing = vulkan::make_landing_marker(step.teleport_marker->cast<float>());
+  if (step.robot) desc.robot = vulkan::make_robot_marker(*step.robot, options_.pipeline.robot);
   desc.fade = static_cast<float>(std::clamp(step.fade, 0.0, 1.0));
 
   const VkImage image = swapchain.acquire();

@@ -27,6 +27,7 @@ LiveMap::LiveMap(const LiveMapOptions& options, Renderer* renderer) : renderer_(
   render::CloudWatchOptions o;
   o.path = options.path;
   o.voxel_size = options.voxel_size;
+  o.axes = options.axes;
   if (!std::filesystem::is_directory(options.path)) o.current = options.path;
   o.prepare = [renderer, collision = options.collision](render::WatchedMap& map) {
     auto prepared = std::make_shared<PreparedMap>();

@@ -375,6 +375,7 @@ std::uint32_t Renderer::Impl::put_hands(const FrameDesc& desc, std::uint32_t& li
   for (const auto* hand : {&desc.hand, &desc.other_hand, &desc.text, &desc.marker, &desc.landing}) {
     if (*hand) hands.push_back(&**hand);
   }
+  for (const HandOverlay& part : desc.robot) hands.push_back(&part);
   auto* out = static_cast<render::CloudVertex*>(hand_vertices.mapped);
   const auto put = [&](const Eigen::Vector3f& p, Rgb c, std::uint8_t size = 255) {
     *out++ = render::CloudVertex(p.x(), p.y(), p.z(), c.r, c.g, c.b, size);

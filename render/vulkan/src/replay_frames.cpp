@@ -9,6 +9,7 @@
 
 #include "handloco/vulkan/hand_overlay.hpp"
 #include "handloco/vulkan/landing_marker.hpp"
+#include "handloco/vulkan/robot_marker.hpp"
 #include "handloco/vulkan/target_marker.hpp"
 
 namespace handloco::vulkan {
@@ -50,6 +51,7 @@ FrameDesc replay_frame_desc(const ReplayStep& step, const ReplayFrameOptions& op
   if (step.hand != nullptr) desc.hand = make_hand_overlay(*step.hand, step.step.mode, isometry(step.step.view));
   if (step.step.orbit_target) desc.marker = make_target_marker(step.step.orbit_target->cast<float>());
   if (step.step.teleport_marker) desc.landing = make_landing_marker(step.step.teleport_marker->cast<float>());
+  if (step.step.robot) desc.robot = make_robot_marker(*step.step.robot, options.robot);
   desc.fade = static_cast<float>(std::clamp(step.step.fade, 0.0, 1.0));
   return desc;
 }

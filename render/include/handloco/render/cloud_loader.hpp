@@ -10,13 +10,20 @@
 #include <vector>
 
 #include "handloco/render/point_cloud.hpp"
+#include "handloco/robot/robot_pose.hpp"
 
 namespace handloco::render {
 
 struct CloudLoadOptions {
   // > 0: voxel_downsample() with this edge (metres) after loading.
   float voxel_size = 0.0f;
+  // How the file's frame sits in the world (config map.axes, robot_pose.hpp): a z-up map
+  // (ROS, RTAB-Map) is turned so its up is the world's +Y, before the voxel step.
+  MapAxes axes = MapAxes::YUp;
 };
+
+// Turns `cloud` (points and normals) from a map frame of these axes into the world.
+void turn_to_world(PointCloud& cloud, MapAxes axes);
 
 // What a load found, for `handloco cloud info` and the tests.
 struct CloudLoadReport {

@@ -54,6 +54,7 @@ struct WatchedMap {
 struct CloudWatchOptions {
   std::filesystem::path path;  // a file or a directory
   float voxel_size = 0.0f;     // > 0: voxel_downsample after loading
+  MapAxes axes = MapAxes::YUp;  // the maps' frame (config map.axes)
   std::chrono::milliseconds poll{100};
   std::chrono::milliseconds settle{250};  // a candidate unchanged this long is complete
   // The current map's file (already loaded by the caller): not loaded again until it changes.

@@ -16,6 +16,7 @@
 #include "handloco/learn/label_schedule.hpp"
 #include "handloco/pipe/model_file.hpp"
 #include "handloco/pipe/pipeline.hpp"
+#include "handloco/robot/robot_link.hpp"
 
 namespace handloco::render {
 struct PointCloud;
@@ -51,6 +52,10 @@ struct XrAppOptions {
   bool record_labelled = false;
   LabelScheduleParams labels;
   Hand label_hand = Hand::Right;
+  // --robot: observed on every focused frame at its time since the first one (the pipe's
+  // StepInput::robot, drawn for each eye), the view published back; trajectory.csv gains
+  // the robot columns and summary.json `robot`. Null: none.
+  std::shared_ptr<RobotLink> robot;
 };
 
 struct XrAppResult {

@@ -18,6 +18,7 @@ struct LiveMapOptions {
   std::filesystem::path path;  // a map file or a directory of maps
   float voxel_size = 0.0f;     // > 0: voxel-downsample each map first
   bool collision = true;       // build the index the pipe collides with (and orbits in)
+  MapAxes axes = MapAxes::YUp;  // the maps' frame (config map.axes)
 };
 
 class LiveMap {

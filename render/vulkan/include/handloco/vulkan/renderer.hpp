@@ -78,6 +78,8 @@ struct FrameDesc {
   std::optional<HandOverlay> marker;
   // The armed teleport's landing spot (landing_marker.hpp): a ring on the floor.
   std::optional<HandOverlay> landing;
+  // The robot (robot_marker.hpp): its footprint and heading, its tool's axes; empty: none.
+  std::vector<HandOverlay> robot;
   float joint_px = 7.0f;  // diameter of a hand joint's dot
   // XR: each eye's pose and field of view as the runtime locates them (one entry: mono; two:
   // stereo, left then right). When set, they replace view, stereo, ipd_m and the lens's field

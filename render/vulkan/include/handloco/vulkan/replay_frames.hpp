@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "handloco/replay/replay.hpp"
+#include "handloco/robot/robot_pose.hpp"
 #include "handloco/vulkan/renderer.hpp"
 
 namespace handloco::vulkan {
@@ -28,6 +29,7 @@ struct ReplayFrameOptions {
   int height = 360;
   float point_radius_m = 0.01f;
   bool edl = true;
+  RobotParams robot;  // how a step's robot (StepResult::robot) is drawn: its footprint
 };
 
 // A pose (core's, double) as a float transform: how tracked points reach the world.

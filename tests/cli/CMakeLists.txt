@@ -395,6 +395,40 @@ endforeach()
 
 # replay --cloud: collision with a map (issue 14, item 1). The map is read by render/'s loader.
 set(demo_args --capture ${assets}/captures/demo.capture.csv --model ${assets}/models/gesture-pose.json)
+
+# replay --robot FILE (issue 32; docs/robot.md): a robot driving down the warehouse aisle at
+# 0.15 m/s, heading -Z, sampled each second for 20 s of the demo's 30: each frame records the
+# latest sample, and the last 10 s see it stale (robot.stale_ms 500). A bad file is an error
+# naming its line, and nothing is written.
+set(robot_in ${HANDLOCO_TEST_INPUT_ROOT}/cli_robot)
+set(robot_rows "# a robot driving down the aisle (tests/cli/CMakeLists.txt)\nt_s,x,y,z,qx,qy,qz,qw\n")
+foreach(k RANGE 0 20)
+  math(EXPR z_mm "1000 + 150 * ${k}")
+  math(EXPR z_m "${z_mm} / 1000")
+  math(EXPR z_frac "${z_mm} % 1000")
+  string(LENGTH "${z_frac}" digits)
+  if(digits EQUAL 1)
+    set(z_frac "00${z_frac}")
+  elseif(digits EQUAL 2)
+    set(z_frac "0${z_frac}")
+  endif()
+  string(APPEND robot_rows "${k},0,0,-${z_m}.${z_frac},0,0.7071068,0,0.7071068\n")
+endforeach()
+file(WRITE ${robot_in}/aisle-robot.csv "${robot_rows}")
+file(WRITE ${robot_in}/bad-robot.csv "t_s,x,y,z,qx,qy,qz,qw\n0,0,0,-1,0,0.7071068,0,0.7071068\n1,0,0,-1.15,0,0.5,0,0.5\n")
+cli_case(replay_robot_file EXIT 0
+  STDOUT "robot \\(file:.*aisle-robot\\.csv\\): [0-9]+ of [0-9]+ frames with a pose, [1-9][0-9]* stale"
+  FILES <out>/r/trajectory.csv <out>/r/summary.json
+  ARGS replay ${demo_args} --robot ${robot_in}/aisle-robot.csv --out <out>/r)
+cli_case(replay_robot_bad_file EXIT 1 STDERR "bad-robot\\.csv:3: column qx\\.\\.: the quaternion's length is 0\\.70"
+  ABSENT <out>/b/trajectory.csv <out>/b/summary.json
+  ARGS replay ${demo_args} --robot ${robot_in}/bad-robot.csv --out <out>/b)
+cli_case(replay_robot_missing_file EXIT 1 STDERR "no-robot\\.csv" ABSENT <out>/m/summary.json
+  ARGS replay ${demo_args} --robot ${robot_in}/no-robot.csv --out <out>/m)
+if(NOT TARGET handloco_ros)
+  cli_case(replay_robot_ros_needs_ros EXIT 1 STDERR "built without ROS" ABSENT <out>/x/summary.json
+    ARGS replay ${demo_args} --robot ros --out <out>/x)
+endif()
 cli_case(config_check_bad_collision EXIT 1
   STDERR "bad_collision\\.json:3: locomotion\\.collision\\.radius_m: must be > 0 and <= 10, got -1"
   ARGS config --check ${fixtures}/bad_collision.json)
@@ -459,6 +493,11 @@ if(HANDLOCO_WITH_RENDER)
     ARGS replay --capture ${ramp_capture}/ramp.capture.csv ${shipped_pose} --ground --config ${fixtures}/gain4.json
          --cloud ${terrain_scene}/terrain.ply --out <out>/ground)
   set_tests_properties(cli.replay_cloud_ground PROPERTIES FIXTURES_REQUIRED "cli_fixtures;cli_terrain")
+  # The robot drawn along a rendered replay (its pixels: tests/render test_vk_replay_frames).
+  cli_case(replay_robot_render EXIT 0 STDOUT "replay: rendered 2 frames"
+    FILES <out>/frames/frame_000000.png <out>/r/trajectory.csv
+    ARGS replay ${demo_args} --robot ${robot_in}/aisle-robot.csv --out <out>/r --render <out>/frames --every 1000
+         --size 160x120 --cloud ${PROJECT_SOURCE_DIR}/assets/scenes/warehouse.ply)
   cli_case(synth_script_unknown EXIT 2 STDERR "--script" ARGS synth --script juggle --out <out>/x.csv)
   cli_case(synth_script_not_with_the_demo EXIT 2 STDERR "excludes" ARGS synth --script teleport --demo --out <out>/x.csv)
 else()

@@ -11,7 +11,9 @@
 #include "core/test_hands.hpp"
 #include "handloco/io/capture_writer.hpp"
 #include "handloco/replay/replay.hpp"
+#include "handloco/robot/robot_track.hpp"
 #include "handloco/vulkan/landing_marker.hpp"
+#include "handloco/vulkan/robot_marker.hpp"
 #include "handloco/vulkan/replay_frames.hpp"
 #include "render/vk_test_support.hpp"
 #include "support/png_reader.hpp"
@@ -69,7 +71,86 @@ TEST(ReplayFrames, TheArmedTeleportsRingAndTheBlinkGoIntoTheFrame) {
   EXPECT_FLOAT_EQ(desc.fade, 0.7f);
 }
 
+TEST(ReplayFrames, TheRobotsFootprintHeadingAndToolGoIntoTheFrameGreyWhenStale) {
+  StepResult step;
+  EXPECT_TRUE(replay_frame_desc(ReplayStep{0, nullptr, nullptr, step}, ReplayFrameOptions{}).robot.empty());
+  RobotObservation robot;
+  robot.pose.base = handloco::test::pose_at({1.0, 0.0, -4.0});  // heading +X
+  step.robot = robot;
+  ReplayFrameOptions options;
+  options.robot.footprint_length_m = 1.0;
+  options.robot.footprint_width_m = 0.5;
+  FrameDesc desc = replay_frame_desc(ReplayStep{0, nullptr, nullptr, step}, options);
+  ASSERT_EQ(desc.robot.size(), 1u);  // no tool: the footprint and its arrow
+  EXPECT_EQ(desc.robot[0].color, kRobotColor);
+  ASSERT_EQ(desc.robot[0].bones.size(), 7u);  // four sides and a three-stroke arrow
+  // A front corner: half the length ahead (+X), half the width to the left (−Z), 1 cm up.
+  EXPECT_TRUE(desc.robot[0].bones[0].first.isApprox(Eigen::Vector3f(1.5f, 0.01f, -4.25f), 1e-6f))
+      << desc.robot[0].bones[0].first.transpose();
+  EXPECT_TRUE(desc.robot[0].bones[4].second.isApprox(Eigen::Vector3f(1.75f, 0.01f, -4.0f), 1e-6f));  // the arrow's tip
+  robot.pose.tool = handloco::test::pose_at({1.3, 0.8, -4.0});
+  robot.stale = true;
+  step.robot = robot;
+  desc = replay_frame_desc(ReplayStep{0, nullptr, nullptr, step}, options);
+  ASSERT_EQ(desc.robot.size(), 4u);  // and the tool's three axes
+  for (const HandOverlay& part : desc.robot) EXPECT_EQ(part.color, kRobotStaleColor);
+  EXPECT_TRUE(desc.robot[3].bones[0].second.isApprox(Eigen::Vector3f(1.3f, 0.8f, -4.0f + kToolAxisM), 1e-6f));  // z
+}
+
 class VkReplayFrames : public VkTest {};
+
+// A replay with a robot trajectory file (`replay --robot FILE --render`'s path): the
+// robot drawn along it, in its blue, the tool's axes, then grey once the file's last
+// sample is older than robot.stale_ms; one frame against its golden image.
+TEST_F(VkReplayFrames, AReplaysRobotIsDrawnFreshThenStaleAndMatchesItsGolden) {
+  const auto dir = handloco::test::output_dir();
+  std::vector<CaptureRow> rows;
+  for (int i = 0; i < 90; ++i) {
+    CaptureRow row;
+    row.frame = stick_hand(StickPose::Flat, handloco::test::pose_at({0.1, 1.2, -0.3}), i * handloco::test::kFrameNs);
+    row.head = handloco::test::pose_at({0.0, 1.6, 0.0}, Eigen::Quaterniond(Eigen::AngleAxisd(-0.45, Eigen::Vector3d::UnitX())));
+    rows.push_back(row);
+  }
+  write_capture(dir / "session.capture.csv", CaptureMetadata{}, rows);
+  // The robot 3 m ahead, driving left to right; samples for the first half second only.
+  std::vector<RobotPose> samples;
+  for (int k = 0; k <= 5; ++k) {
+    RobotPose p;
+    p.stamp_ns = k * 100'000'000LL;
+    p.base = handloco::test::pose_at({-0.5 + 0.1 * k, 0.0, -3.0});
+    p.tool = handloco::test::pose_at({-0.3 + 0.1 * k, 0.7, -3.0});
+    samples.push_back(p);
+  }
+  render::PointCloud floor;
+  for (float x = -3.0f; x < 3.0f; x += 0.05f) {
+    for (float z = -8.0f; z < 0.0f; z += 0.05f) floor.vertices.emplace_back(x, 0.0f, z, 120, 120, 120);
+  }
+  renderer->set_cloud(floor);
+  ReplayFrameOptions frame_options;
+  frame_options.dir = dir / "frames";
+  frame_options.every = 30;
+  frame_options.width = 160;
+  frame_options.height = 120;
+  frame_options.edl = false;
+  std::filesystem::create_directories(frame_options.dir);
+  ReplayFrameWriter writer(*renderer, frame_options);
+  ReplayOptions options;
+  options.capture = dir / "session.capture.csv";
+  options.out_dir = dir / "out";
+  options.pipeline.robot.stale_ms = 300.0;
+  options.robot = std::make_shared<RobotTrackLink>(RobotTrack::from_samples(samples, true), "robot.csv", MapAxes::YUp,
+                                                   options.pipeline.robot.stale_ms);
+  options.on_step = [&](const ReplayStep& s) { writer(s); };
+  run_replay(handloco::test::hand_built_model(), options);
+  ASSERT_EQ(writer.files().size(), 3u);  // steps 0, 30 (0.42 s: fresh), 60 (0.83 s: stale)
+  const RgbImage fresh = handloco::test::read_png_rgb(writer.files()[1]);
+  const RgbImage stale = handloco::test::read_png_rgb(writer.files()[2]);
+  EXPECT_GT(count_pixels(fresh, kRobotColor), 30);
+  EXPECT_GT(count_pixels(fresh, Rgb{230, 50, 50}), 2);  // the tool's x axis
+  EXPECT_EQ(count_pixels(stale, kRobotColor), 0);
+  EXPECT_GT(count_pixels(stale, kRobotStaleColor), 30);
+  expect_matches_golden("vk_replay_robot", fresh, 8, 0.5);
+}
 
 // The blink darkens the whole frame (fade 1: black); the ring is drawn in its green.
 TEST_F(VkReplayFrames, TheBlinkDarkensTheFrameAndTheRingIsDrawn) {

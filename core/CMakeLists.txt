@@ -32,7 +32,7 @@ add_library(handloco_core
   # robot/: the robot in the map (its pose, the trajectory file that gives one, the link a source implements)
   src/robot/robot_pose.cpp
   src/robot/robot_track.cpp
-  src/robot/robot_usage.cpp
+  src/replay/robot_usage.cpp
   # learn/: data sets, backprop and the reference recipe, metrics (argmax, at the filter's threshold,
   # calibration and its diagram), the guided recording's labels
   src/learn/dataset.cpp

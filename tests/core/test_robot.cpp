@@ -18,7 +18,7 @@
 #include "handloco/pipe/config.hpp"
 #include "handloco/pipe/pipeline.hpp"
 #include "handloco/robot/robot_track.hpp"
-#include "handloco/robot/robot_usage.hpp"
+#include "handloco/replay/robot_usage.hpp"
 
 namespace handloco {
 namespace {

@@ -311,6 +311,50 @@ TEST(XrGraphics, TheTeleportsMarkerIsDrawnInBothEyesAndItJumpsAsInReplay) {
                          replay("graphics-teleport", capture.string(), args), 1'000'000'000);
 }
 
+// `--robot FILE` with graphics: the robot (3 m ahead, facing away, with a tool) drawn in
+// both eyes on every frame while its pose is fresh, grey once the file's last sample is
+// older than robot.stale_ms, and the recorded robot columns as replay's of the same capture.
+TEST(XrGraphics, TheRobotIsDrawnInBothEyesFreshThenStaleAndRecordedAsInReplay) {
+  const fs::path dir = work_dir() / "graphics-robot-inputs";
+  const fs::path floor = write_floor(dir / "floor.ply");
+  const fs::path robot = dir / "robot.csv";
+  {
+    std::ofstream out(robot);
+    out << "t_s,x,y,z,qx,qy,qz,qw,tool_x,tool_y,tool_z,tool_qx,tool_qy,tool_qz,tool_qw\n";
+    for (int k = 0; k <= 20; ++k) {  // 2 s at 10 Hz, heading -Z
+      out << 0.1 * k << ",0,0," << -2.5 - 0.01 * k << ",0,0.7071068,0,0.7071068,0.2,0.6," << -2.9 - 0.01 * k
+          << ",0,0,0,1\n";
+    }
+  }
+  const fs::path frames = dir / "frames";
+  fs::remove_all(frames);
+  Env env = graphics_env(frames, 5);
+  env["HANDLOCO_REPLAY_STOP_AT"] = "4";
+  const std::vector<std::string> args = {"--cloud", floor.string(), "--robot", robot.string()};
+  std::vector<std::string> xr_args = args;
+  xr_args.insert(xr_args.end(), {"--voxel", "0.05", "--vk-validation"});
+  const RunResult r = run_xr("graphics-robot", env, xr_args, /*headless=*/false);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  expect_validated_clean(r);
+  const auto summary = read_json(work_dir() / "graphics-robot" / "out" / "summary.json");
+  EXPECT_GT(summary["robot"]["stale_frames"].get<int>(), 0);
+  const std::vector<fs::path> pngs = sorted_pngs(frames);
+  ASSERT_GT(pngs.size(), 20u);
+  int fresh = 0, stale = 0;
+  const Rgb blue{40, 170, 255}, grey{110, 110, 110};
+  for (const fs::path& png : pngs) {
+    const RgbImage frame = read_png_rgb(png);
+    fresh += pixels_of(frame, blue, 0, 96) > 2 && pixels_of(frame, blue, 96, 192) > 2 ? 1 : 0;
+    stale += pixels_of(frame, grey, 0, 96) > 2 && pixels_of(frame, grey, 96, 192) > 2 &&
+                     pixels_of(frame, blue, 0, 192) == 0 ? 1 : 0;
+  }
+  std::printf("xr robot: %zu frames written, the robot fresh in both eyes on %d, stale on %d\n", pngs.size(), fresh, stale);
+  EXPECT_GT(fresh, 10);  // 2 s fresh at 45 Hz, every 5th frame written
+  EXPECT_GT(stale, 5);
+  expect_same_trajectory(work_dir() / "graphics-robot" / "out" / "trajectory.csv",
+                         replay("graphics-robot", kDemo, args), 1'000'000'000);
+}
+
 // Lit points of a room drawn in one colour: EDL and distance shade them, so what counts
 // is the hue (the channel well above the other two), not the exact colour.
 enum class Hue { Red, Green };

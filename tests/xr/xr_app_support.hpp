@@ -114,18 +114,24 @@ inline std::vector<std::vector<std::string>> read_csv(const fs::path& path) {
 // gesture, mode, collision, home, teleport and ground flags, probabilities, view
 // poses and orbit targets within 1e-5.
 inline void expect_same_trajectory(const fs::path& xr, const fs::path& reference, std::int64_t expected_offset) {
-  constexpr std::size_t kColumns = 21;  // kTrajectoryHeader's
+  // kTrajectoryHeader's 21, or 38 with the robot's columns (--robot): its stamp and
+  // stale flag exactly (the robot's clock is the session's, from its first frame in both).
   const auto a = read_csv(xr);
   const auto b = read_csv(reference);
   ASSERT_EQ(a.size(), b.size()) << xr << " vs " << reference;
   ASSERT_FALSE(a.empty());
+  const std::size_t columns = b.front().size();
+  ASSERT_TRUE(columns == 21 || columns == 38) << reference << ": " << columns << " columns";
   for (std::size_t i = 0; i < a.size(); ++i) {
-    ASSERT_EQ(a[i].size(), kColumns);
-    ASSERT_EQ(b[i].size(), kColumns);
+    ASSERT_EQ(a[i].size(), columns);
+    ASSERT_EQ(b[i].size(), columns);
     EXPECT_EQ(std::stoll(a[i][0]) - std::stoll(b[i][0]), expected_offset) << "row " << i;
     for (std::size_t c : {1u, 2u, 6u, 14u, 15u, 19u, 20u}) EXPECT_EQ(a[i][c], b[i][c]) << "row " << i << " column " << c;
-    for (std::size_t c = 3; c < kColumns; ++c) {
-      if (c == 6 || c == 14 || c == 15) continue;
+    if (columns == 38) {
+      for (std::size_t c : {21u, 23u}) EXPECT_EQ(a[i][c], b[i][c]) << "row " << i << " column " << c;
+    }
+    for (std::size_t c = 3; c < columns; ++c) {
+      if (c == 6 || c == 14 || c == 15 || c == 21 || c == 23) continue;
       if (b[i][c].empty()) {
         EXPECT_TRUE(a[i][c].empty()) << "row " << i << " column " << c;
         continue;

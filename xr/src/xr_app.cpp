@@ -36,7 +36,7 @@
 #include "handloco/io/input_error.hpp"
 #include "handloco/replay/replay_metrics.hpp"
 #include "handloco/replay/trajectory_writer.hpp"
-#include "handloco/robot/robot_usage.hpp"
+#include "handloco/replay/robot_usage.hpp"
 #include "handloco/vulkan/live_map.hpp"
 #include "xr_check.hpp"
 #include "xr_clock.hpp"
@@ -407,7 +407,7 @@ XrAppResult run_xr_app(const GestureModel& model, const XrAppOptions& options,
   summary["interrupted"] = result.interrupted;
   summary["session_lost"] = result.session_lost;
   summary["frame_source"] = result.frame_source;
-  if (robot_usage) summary["robot"] = robot_usage->summary();
+  if (robot_usage) summary["robot"] = robot_usage->summary(*options.robot);
   summary["frame_work_ms"] = {{"median", result.median_frame_ms}, {"worst", result.worst_frame_ms}};
   write_file_atomically(options.out_dir / "summary.json", summary.dump(2) + "\n");
   if (recording) recording->commit();

@@ -12,7 +12,7 @@
 #include "handloco/io/input_error.hpp"
 #include "handloco/replay/replay_metrics.hpp"
 #include "handloco/replay/trajectory_writer.hpp"
-#include "handloco/robot/robot_usage.hpp"
+#include "handloco/replay/robot_usage.hpp"
 
 namespace handloco {
 namespace {
@@ -170,7 +170,7 @@ nlohmann::json run_replay(const GestureModel& model, const ReplayOptions& option
                        {"smoothing", params.smoothing.enabled},
                        {"comfort", params.comfort.enabled}};
   summary["config"] = nlohmann::json::parse(config_to_json(params).dump());
-  if (robot_usage) summary["robot"] = robot_usage->summary();
+  if (robot_usage) summary["robot"] = robot_usage->summary(*options.robot);
   if (summary["frames"].get<std::size_t>() == 0) {
     throw InputError(options.capture.string(), 0,
                      std::string("no frames of the ") + std::string(hand_choice_name(options.hand)) +

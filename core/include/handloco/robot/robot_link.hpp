@@ -9,6 +9,8 @@
 #include <optional>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "handloco/robot/robot_pose.hpp"
 
 namespace handloco {
@@ -31,6 +33,9 @@ class RobotLink {
   virtual std::string take_message() { return {}; }
   // What the summary calls the source ("file:PATH", "ros").
   virtual std::string name() const = 0;
+  // The source's own costs for summary.json's robot.costs (the ROS link's lookup
+  // and frame-thread times); null: none to report.
+  virtual nlohmann::json costs() const { return nullptr; }
 };
 
 }  // namespace handloco

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "handloco/pipe/pipeline.hpp"
+#include "handloco/robot/robot_link.hpp"
 
 namespace handloco {
 
@@ -17,6 +18,8 @@ class RobotUsage {
   void add(const StepResult& step);
   // {source, frames, frames_with_pose, stale_frames, frames_without_pose, worst_age_s, homes_to_robot, homes_missed}
   nlohmann::json summary() const;
+  // The summary with the link's costs (RobotLink::costs) under "costs" when it has any.
+  nlohmann::json summary(const RobotLink& link) const;
 
  private:
   std::string source_;

@@ -1,4 +1,4 @@
-#include "handloco/robot/robot_usage.hpp"
+#include "handloco/replay/robot_usage.hpp"
 
 #include <algorithm>
 
@@ -24,6 +24,12 @@ nlohmann::json RobotUsage::summary() const {
           {"worst_age_s", worst_age_s_},
           {"homes", homes_},
           {"homes_missed_no_robot", homes_missed_}};
+}
+
+nlohmann::json RobotUsage::summary(const RobotLink& link) const {
+  nlohmann::json out = summary();
+  if (nlohmann::json costs = link.costs(); !costs.is_null()) out["costs"] = std::move(costs);
+  return out;
 }
 
 }  // namespace handloco

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <numbers>
 #include <vector>
@@ -99,6 +100,27 @@ TEST(ReplayFrames, TheRobotsFootprintHeadingAndToolGoIntoTheFrameGreyWhenStale) 
 
 class VkReplayFrames : public VkTest {};
 
+// A flat floor of grey points `step` apart, x in [-half_width, half_width), z in [near_z, 0), at height y.
+render::PointCloud grey_floor(float half_width, float near_z, float y, float step, std::uint8_t grey) {
+  render::PointCloud floor;
+  for (float x = -half_width; x < half_width; x += step) {
+    for (float z = near_z; z < 0.0f; z += step) floor.vertices.emplace_back(x, y, z, grey, grey, grey);
+  }
+  return floor;
+}
+
+// Small frames without EDL, every `every`-th step into dir/frames (made here).
+ReplayFrameOptions small_frames(const std::filesystem::path& dir, int every) {
+  ReplayFrameOptions options;
+  options.dir = dir / "frames";
+  options.every = every;
+  options.width = 160;
+  options.height = 120;
+  options.edl = false;
+  std::filesystem::create_directories(options.dir);
+  return options;
+}
+
 // A replay with a robot trajectory file (`replay --robot FILE --render`'s path): the
 // robot drawn along it, in its blue, the tool's axes, then grey once the file's last
 // sample is older than robot.stale_ms; one frame against its golden image.
@@ -121,19 +143,8 @@ TEST_F(VkReplayFrames, AReplaysRobotIsDrawnFreshThenStaleAndMatchesItsGolden) {
     p.tool = handloco::test::pose_at({-0.3 + 0.1 * k, 0.7, -3.0});
     samples.push_back(p);
   }
-  render::PointCloud floor;
-  for (float x = -3.0f; x < 3.0f; x += 0.05f) {
-    for (float z = -8.0f; z < 0.0f; z += 0.05f) floor.vertices.emplace_back(x, 0.0f, z, 120, 120, 120);
-  }
-  renderer->set_cloud(floor);
-  ReplayFrameOptions frame_options;
-  frame_options.dir = dir / "frames";
-  frame_options.every = 30;
-  frame_options.width = 160;
-  frame_options.height = 120;
-  frame_options.edl = false;
-  std::filesystem::create_directories(frame_options.dir);
-  ReplayFrameWriter writer(*renderer, frame_options);
+  renderer->set_cloud(grey_floor(3.0f, -8.0f, 0.0f, 0.05f, 120));
+  ReplayFrameWriter writer(*renderer, small_frames(dir, 30));
   ReplayOptions options;
   options.capture = dir / "session.capture.csv";
   options.out_dir = dir / "out";
@@ -154,11 +165,7 @@ TEST_F(VkReplayFrames, AReplaysRobotIsDrawnFreshThenStaleAndMatchesItsGolden) {
 
 // The blink darkens the whole frame (fade 1: black); the ring is drawn in its green.
 TEST_F(VkReplayFrames, TheBlinkDarkensTheFrameAndTheRingIsDrawn) {
-  render::PointCloud floor;
-  for (float x = -3.0f; x < 3.0f; x += 0.05f) {
-    for (float z = -8.0f; z < 0.0f; z += 0.05f) floor.vertices.emplace_back(x, 0.0f, z, 160, 160, 160);
-  }
-  renderer->set_cloud(floor);
+  renderer->set_cloud(grey_floor(3.0f, -8.0f, 0.0f, 0.05f, 160));
   StepResult step;
   const Pose head = handloco::test::pose_at({0.0, 1.6, 0.0}, Eigen::Quaterniond(Eigen::AngleAxisd(-0.4, Eigen::Vector3d::UnitX())));
   ReplayFrameOptions options;
@@ -204,19 +211,8 @@ TEST_F(VkReplayFrames, AFrameDuringTranslationShowsTheHandInTheTranslationColour
   }
   write_capture(dir / "session.capture.csv", CaptureMetadata{}, rows);
 
-  render::PointCloud floor;
-  for (float x = -5.0f; x < 5.0f; x += 0.1f) {
-    for (float z = -10.0f; z < 0.0f; z += 0.1f) floor.vertices.emplace_back(x, -2.0f, z, 100, 100, 100);
-  }
-  renderer->set_cloud(floor);
-  ReplayFrameOptions frame_options;
-  frame_options.dir = dir / "frames";
-  frame_options.every = 10;
-  frame_options.width = 160;
-  frame_options.height = 120;
-  frame_options.edl = false;
-  std::filesystem::create_directories(frame_options.dir);
-  ReplayFrameWriter writer(*renderer, frame_options);
+  renderer->set_cloud(grey_floor(5.0f, -10.0f, -2.0f, 0.1f, 100));
+  ReplayFrameWriter writer(*renderer, small_frames(dir, 10));
   ReplayOptions options;
   options.capture = dir / "session.capture.csv";
   options.out_dir = dir / "out";

@@ -219,9 +219,8 @@ XrAppResult run_xr_app(const GestureModel& model, const XrAppOptions& options,
   std::filesystem::create_directories(options.out_dir, error);
   if (error) throw InputError(options.out_dir.string(), 0, "cannot create output directory: " + error.message());
   TrajectoryWriter trajectory(options.out_dir / "trajectory.csv", model.classes, options.robot != nullptr);
-  std::optional<RobotUsage> robot_usage;
-  if (options.robot) robot_usage.emplace(options.robot->name());
-  std::optional<XrTime> first_focused_time;  // the robot's clock starts at the first stepped frame
+  std::optional<RobotSession> robot;  // its clock starts at the first stepped frame
+  if (options.robot) robot.emplace(options.robot);
   // summary.json as replay's: live frames carry no labels, so the label-based keys are null.
   ReplayMetrics metrics(model.classes);
 
@@ -326,21 +325,9 @@ XrAppResult run_xr_app(const GestureModel& model, const XrAppOptions& options,
         input.left = {&rows[0].frame, system_gesture[0]};
         input.right = {&rows[1].frame, system_gesture[1]};
         input.head = head ? &*head : nullptr;
-        if (!first_focused_time) first_focused_time = time;
-        const std::int64_t session_ns = time - *first_focused_time;
-        std::optional<RobotObservation> robot;
-        if (options.robot) {
-          robot = options.robot->observe(session_ns);
-          if (const std::string message = options.robot->take_message(); !message.empty()) {
-            std::cerr << message << '\n';
-          }
-          if (robot) input.robot = &*robot;
-        }
+        if (robot) input.robot = robot->observe(time);
         last_step = pipeline.step(input);
-        if (options.robot) {
-          options.robot->publish_view(session_ns, last_step.view, input.head);
-          robot_usage->add(last_step);
-        }
+        if (robot) robot->stepped(last_step, input.head);
         trajectory.write(time, last_step.hand, last_step);
         metrics.add(time, last_step, std::nullopt);
         ++result.frames;
@@ -407,7 +394,7 @@ XrAppResult run_xr_app(const GestureModel& model, const XrAppOptions& options,
   summary["interrupted"] = result.interrupted;
   summary["session_lost"] = result.session_lost;
   summary["frame_source"] = result.frame_source;
-  if (robot_usage) summary["robot"] = robot_usage->summary(*options.robot);
+  if (robot) summary["robot"] = robot->summary();
   summary["frame_work_ms"] = {{"median", result.median_frame_ms}, {"worst", result.worst_frame_ms}};
   write_file_atomically(options.out_dir / "summary.json", summary.dump(2) + "\n");
   if (recording) recording->commit();

@@ -320,11 +320,7 @@ const StepResult& Pipeline::step(const StepInput& input) {
   for (const HandInput* h : {&input.left, &input.right}) {
     if (h->frame != nullptr) t_ns = std::max(t_ns, h->frame->t_ns);
   }
-  if (input.robot != nullptr) {
-    result_.robot = *input.robot;
-  } else {
-    result_.robot.reset();
-  }
+  result_.robot = input.robot != nullptr ? std::optional<RobotObservation>(*input.robot) : std::nullopt;
   const HandChoice choice = params_.hand;
   for (Hand hand : {Hand::Left, Hand::Right}) {
     const HandInput& h = hand == Hand::Left ? input.left : input.right;

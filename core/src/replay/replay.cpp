@@ -2,7 +2,6 @@
 
 #include <array>
 #include <chrono>
-#include <iostream>
 #include <thread>
 
 #include "handloco/io/atomic_file.hpp"
@@ -80,9 +79,8 @@ nlohmann::json run_replay(const GestureModel& model, const ReplayOptions& option
   if (error) throw InputError(options.out_dir.string(), 0, "cannot create output directory: " + error.message());
 
   TrajectoryWriter trajectory(options.out_dir / "trajectory.csv", model.classes, options.robot != nullptr);
-  std::optional<RobotUsage> robot_usage;
-  if (options.robot) robot_usage.emplace(options.robot->name());
-  std::optional<std::int64_t> session_start_ns;  // the robot's clock: the first step's time
+  std::optional<RobotSession> robot;
+  if (options.robot) robot.emplace(options.robot);
   ReplayMetrics metrics(model.classes);
   const std::optional<Hand> only = options.hand.only();
   if (!options.events.empty()) metrics.set_onsets(read_gesture_onsets(options.events, only));
@@ -121,19 +119,9 @@ nlohmann::json run_replay(const GestureModel& model, const ReplayOptions& option
     if (pending.has(Hand::Left)) input.left.frame = &pending.row(Hand::Left).frame;
     if (pending.has(Hand::Right)) input.right.frame = &pending.row(Hand::Right).frame;
     input.head = head;
-    std::optional<RobotObservation> robot;
-    if (!session_start_ns) session_start_ns = pending.t_ns;
-    const std::int64_t session_ns = pending.t_ns - *session_start_ns;
-    if (options.robot) {
-      robot = options.robot->observe(session_ns);
-      if (const std::string message = options.robot->take_message(); !message.empty()) std::cerr << message << '\n';
-      if (robot) input.robot = &*robot;
-    }
+    if (robot) input.robot = robot->observe(pending.t_ns);
     const StepResult& step = pipeline.step(input);
-    if (options.robot) {
-      options.robot->publish_view(session_ns, step.view, head);
-      robot_usage->add(step);
-    }
+    if (robot) robot->stepped(step, head);
 
     const Hand labelled = only ? *only : label_hand(pending, step);
     const std::string label = pending.has(labelled) ? pending.row(labelled).label : std::string();
@@ -170,7 +158,7 @@ nlohmann::json run_replay(const GestureModel& model, const ReplayOptions& option
                        {"smoothing", params.smoothing.enabled},
                        {"comfort", params.comfort.enabled}};
   summary["config"] = nlohmann::json::parse(config_to_json(params).dump());
-  if (robot_usage) summary["robot"] = robot_usage->summary(*options.robot);
+  if (robot) summary["robot"] = robot->summary();
   if (summary["frames"].get<std::size_t>() == 0) {
     throw InputError(options.capture.string(), 0,
                      std::string("no frames of the ") + std::string(hand_choice_name(options.hand)) +

@@ -1,6 +1,7 @@
 #include "handloco/replay/robot_usage.hpp"
 
 #include <algorithm>
+#include <iostream>
 
 namespace handloco {
 
@@ -26,9 +27,24 @@ nlohmann::json RobotUsage::summary() const {
           {"homes_missed_no_robot", homes_missed_}};
 }
 
-nlohmann::json RobotUsage::summary(const RobotLink& link) const {
-  nlohmann::json out = summary();
-  if (nlohmann::json costs = link.costs(); !costs.is_null()) out["costs"] = std::move(costs);
+RobotSession::RobotSession(std::shared_ptr<RobotLink> link) : link_(std::move(link)), usage_(link_->name()) {}
+
+const RobotObservation* RobotSession::observe(std::int64_t t_ns) {
+  if (!start_ns_) start_ns_ = t_ns;
+  session_ns_ = t_ns - *start_ns_;
+  seen_ = link_->observe(session_ns_);
+  if (const std::string message = link_->take_message(); !message.empty()) std::cerr << message << '\n';
+  return seen_ ? &*seen_ : nullptr;
+}
+
+void RobotSession::stepped(const StepResult& step, const Pose* head) {
+  link_->publish_view(session_ns_, step.view, head);
+  usage_.add(step);
+}
+
+nlohmann::json RobotSession::summary() const {
+  nlohmann::json out = usage_.summary();
+  if (nlohmann::json costs = link_->costs(); !costs.is_null()) out["costs"] = std::move(costs);
   return out;
 }
 

@@ -38,7 +38,6 @@ Pose read_pose(const TextLineReader& reader, std::span<const std::string_view> c
 }
 
 RobotTrack read_from(TextLineReader& reader) {
-  RobotTrack track;
   std::size_t columns = 0;
   std::array<std::string_view, 15> cells{};
   std::vector<RobotPose> samples;

@@ -100,10 +100,11 @@ TEST(Families, NamesParseAndClassesExpand) {
   const auto motion = std::count_if(kFamilies.begin(), kFamilies.end(),
                                     [](const FamilyInfo& info) { return info.target != GestureClass::Unknown; });
   EXPECT_EQ(motion, 7);  // fist, fist-loose, fist-thumb-under, pointing, pointing-d, pointing-loose, pointing-uneven
-  // curl-sweep, the one family labelled by the rule alone, is in no class's group.
-  EXPECT_EQ(unknown.size(), kFamilies.size() - static_cast<std::size_t>(motion) - 1);
+  // curl-sweep and index-bent, the families labelled by the rule alone, are in no class's group.
+  EXPECT_EQ(unknown.size(), kFamilies.size() - static_cast<std::size_t>(motion) - 2);
   for (Family f : unknown) EXPECT_EQ(family_info(f).target, GestureClass::Unknown);
   EXPECT_EQ(std::count(unknown.begin(), unknown.end(), Family::CurlSweep), 0);
+  EXPECT_EQ(std::count(unknown.begin(), unknown.end(), Family::IndexBent), 0);
   EXPECT_EQ(parse_families("curl-sweep"), std::vector<Family>{Family::CurlSweep});
   const auto hard = parse_families("hard-negatives,horns");
   for (Family f : hard) EXPECT_TRUE(family_info(f).hard_negative);
@@ -245,6 +246,24 @@ TEST(Families, CurlSweepIsLabelledByTheRuleAndCrossesEveryClass) {
   EXPECT_GE(labels["pointing"], 150);
   EXPECT_GE(labels["unknown"], 1000);
   EXPECT_GE(labels["excluded"], 300);  // the bands: the sweep crosses them
+}
+
+// A point in every finger but the index, which is bent at the knuckle past the rule's
+// "extended" band and straight after it: unknown to the rule, never a motion.
+TEST(Families, IndexBentIsAPointWithTheIndexBentAtTheKnuckleAndTheRuleCallsItUnknown) {
+  Rng rng(38);
+  std::map<std::string_view, int> labels;
+  for (int i = 0; i < 2000; ++i) {
+    const HandPose p = sample_pose(Family::IndexBent, rng);
+    const FingerAngles& index = p.finger(Finger::Index);
+    EXPECT_GE(index.mcp_flexion, 50.0f);
+    EXPECT_LE(index.pip_flexion, 25.0f);
+    ++labels[family_label(Family::IndexBent, p)];
+  }
+  std::printf("index-bent, 2000 draws: fist %d, pointing %d, unknown %d, excluded %d\n", labels["fist"],
+              labels["pointing"], labels["unknown"], labels["excluded"]);
+  EXPECT_EQ(labels["fist"] + labels["pointing"], 0);
+  EXPECT_GE(labels["unknown"], 1900);
 }
 
 TEST(Families, FingertipsAreWhereTheGestureSaysTheyAre) {

@@ -560,6 +560,31 @@ HandPose draw(Family family, Rng& rng) {
       }
       break;
     }
+    case Family::IndexBent: {
+      // A point's hand with the index bent at the knuckle 50-80 degrees (where the rule's
+      // "extended" says no) and nearly straight after it: no point to the rule, yet a
+      // hand that is a point in every other finger. The real ASL P through MediaPipe
+      // reads so (its middle finger, half out, often tracked as folded): the retrained
+      // candidates read those frames as points (assets/models/README.md).
+      p.finger(Finger::Index) = held(Finger::Index, 65.0f, 10.0f, 6.0f, QuestPose::Flat, 1.0f,
+                                     {-15.0f, 15.0f, -10.0f, 15.0f}, rng);
+      const HandPose& real_point = quest_pose_angles(QuestPose::Point);
+      for (Finger f : {Finger::Middle, Finger::Ring, Finger::Little}) {
+        const std::array<double, 3> fold_w = {0.4, 0.3, 0.3};
+        switch (rng.weighted(fold_w)) {
+          case 0: p.finger(f) = curled_like(real_point.finger(f), Curl::Tight, rng); break;
+          case 1: p.finger(f) = loosely_curled(f, rng); break;
+          default: p.finger(f) = half_folded(f, rng); break;
+        }
+      }
+      const std::array<double, 3> thumb_w = {0.4, 0.3, 0.3};
+      switch (rng.weighted(thumb_w)) {
+        case 0: p.thumb = thumb_out(rng); break;
+        case 1: p.thumb = thumb_over_fingers(rng); break;
+        default: p.thumb = thumb_on_middle(rng); break;
+      }
+      break;
+    }
     case Family::KnucklesBent: {
       const float knuckle = rng.uniformf(55.0f, 95.0f);
       for (Finger f : kLongFingers) {

@@ -72,6 +72,7 @@ enum class Family : std::uint8_t {
   // Issue 30: Monado's hand model points with its other fingers only half folded.
   PointingUneven,
   CurlSweep,
+  IndexBent,
 };
 
 struct FamilyInfo {
@@ -91,7 +92,7 @@ struct FamilyInfo {
   bool labelled_by_rule = false;
 };
 
-inline constexpr std::array<FamilyInfo, 43> kFamilies = {{
+inline constexpr std::array<FamilyInfo, 44> kFamilies = {{
     {Family::Fist, "fist", GestureClass::Fist, false, "all fingers curled; thumb over, beside or tucked in"},
     {Family::Pointing, "pointing", GestureClass::Pointing, false,
      "index extended (straight to slightly bent), others curled; thumb out or tucked"},
@@ -153,6 +154,12 @@ inline constexpr std::array<FamilyInfo, 43> kFamilies = {{
     // Drawn only by name; its frames carry the rule's label, whichever class it is.
     {Family::CurlSweep, "curl-sweep", GestureClass::Unknown, false,
      "a hand driven by one curl a finger (as a hand model or a simulator bends it), any thumb; labelled by the rule",
+     false, true},
+    // Drawn only by name, labelled by the rule (so in no class's group, and every session's
+    // other hand, drawn from the unknown group, stays as it was).
+    {Family::IndexBent, "index-bent", GestureClass::Unknown, false,
+     "a point whose index is bent at the knuckle past the rule's extended band, straight after it (ASL P through "
+     "MediaPipe); labelled by the rule",
      false, true},
 }};
 

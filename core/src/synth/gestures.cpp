@@ -569,8 +569,8 @@ HandPose draw(Family family, Rng& rng) {
       p.finger(Finger::Index) = held(Finger::Index, 65.0f, 10.0f, 6.0f, QuestPose::Flat, 1.0f,
                                      {-15.0f, 15.0f, -10.0f, 15.0f}, rng);
       const HandPose& real_point = quest_pose_angles(QuestPose::Point);
+      const std::array<double, 3> fold_w = {0.4, 0.3, 0.3};
       for (Finger f : {Finger::Middle, Finger::Ring, Finger::Little}) {
-        const std::array<double, 3> fold_w = {0.4, 0.3, 0.3};
         switch (rng.weighted(fold_w)) {
           case 0: p.finger(f) = curled_like(real_point.finger(f), Curl::Tight, rng); break;
           case 1: p.finger(f) = loosely_curled(f, rng); break;
